@@ -1,0 +1,40 @@
+# Two commands do everything on a fresh machine: `make run` and `make test`.
+SHELL := /bin/bash
+VENV  := .venv
+PY    := $(VENV)/bin/python
+WS    := ros2_ws
+STAMP := $(VENV)/.setup-done
+BUILD := $(WS)/install/.build-stamp
+SRCS  := $(shell find $(WS)/src -type f \( -name '*.py' -o -name '*.msg' -o -name '*.xml' -o -name '*.txt' -o -name '*.cfg' -o -name '*.yaml' -o -name '*.eng' -o -name '*.rse' \) 2>/dev/null)
+ENVSH := source $(VENV)/bin/activate && export AMENT_PREFIX_PATH=$(CURDIR)/$(VENV) CMAKE_PREFIX_PATH=$(CURDIR)/$(VENV)
+RUNSH := source $(VENV)/bin/activate && source $(WS)/install/setup.sh
+CONFIG ?= $(WS)/src/rocket_bringup/config/ad_astra_ii.yaml
+
+.PHONY: setup build run fly test test-fast bench clean
+
+setup: $(STAMP)
+$(STAMP): requirements/ros.txt requirements/python.txt tools/setup_venv.sh
+	./tools/setup_venv.sh
+
+build: $(BUILD)
+$(BUILD): $(STAMP) $(SRCS)
+	$(ENVSH) && cd $(WS) && colcon build --event-handlers console_cohesion- --cmake-args -DPython3_EXECUTABLE=$$(which python) > build.log 2>&1 || (tail -40 build.log; exit 1)
+	touch $@
+
+run: $(BUILD)
+	$(RUNSH) && python -m rocket_bringup.cli run --config $(CONFIG)
+
+fly: $(BUILD)
+	$(RUNSH) && python -m rocket_bringup.cli fly --config $(CONFIG)
+
+test: $(BUILD)
+	$(RUNSH) && python -m pytest -q
+
+test-fast: $(BUILD)
+	$(RUNSH) && python -m pytest -q -m "not graph"
+
+bench: $(BUILD)
+	$(RUNSH) && python bench/bench_runtime.py
+
+clean:
+	rm -rf $(WS)/build $(WS)/install $(WS)/log

@@ -1,0 +1,35 @@
+"""aero node: aerodynamic loads and the coefficient set for the state and environment of step k."""
+from __future__ import annotations
+
+import sys
+
+from rocket_msgs.msg import AeroLoads, Environment, RocketState
+
+from rocket_core.ros import conversions as cv
+from rocket_core.ros.participant import Participant, spin_node
+from rocket_dynamics.mass import MassModel
+from rocket_dynamics.motor import load_motor
+
+from .model import AeroModel
+
+
+class AeroNode(Participant):
+    def __init__(self):
+        super().__init__("aero", {"state": RocketState, "environment": Environment}, {"aero_loads": AeroLoads})
+        v = self.cfg.vehicle
+        motor = load_motor(self.cfg.resolve(v.motor.eng_file),
+                           self.cfg.resolve(v.motor.rse_file) if v.motor.rse_file else None)
+        self.model = AeroModel(self.cfg, MassModel(v, motor))
+
+    def on_step(self, step, msgs):
+        state = cv.state_from_msg(msgs["state"], self.dt)
+        env = cv.env_from_msg(msgs["environment"], self.dt)
+        self.publish("aero_loads", cv.aero_to_msg(self.model.step(state, env)))
+
+
+def main():
+    sys.exit(spin_node(AeroNode))
+
+
+if __name__ == "__main__":
+    main()

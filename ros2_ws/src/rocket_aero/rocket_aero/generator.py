@@ -1,0 +1,326 @@
+"""Semi-empirical aerodynamic database generator (physics-notes section 5).
+
+Normal force and CP by Barrowman's method as OpenRocket implements it (nose and
+boattail slender-body terms, Galejs body lift, fins by Diederich below Mach 0.9 and
+thin-wing Busemann theory above 1.5, with a cubic transonic blend), fin-body
+interference K = 1 + r/(s + r). Drag build-up: turbulent skin friction with roughness
+limit and compressibility, nose pressure drag from NASA TR-R-100 data, Fleeman base
+drag (power-off on the whole base, power-on on the base around the nozzle), fin
+leading- and trailing-edge pressure drag, a supersonic fin wave drag 4 (t/c)^2 / beta, and
+rail-button drag as OpenRocket's launch-lug term (max(1.3 - 0.3 l/d, 1) C_D,stag on the frontal area).
+Damping: C_mq = -2 sum CN_alpha,i ((x_i - x_cg)/d)^2 over components; roll damping by
+fin strip theory. Reynolds number at each Mach from the US76 sea-level state
+(a documented simplification).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from rocket_core.geometry import FinPlanform, Outline
+
+from .database import AeroDatabase
+
+GAMMA = 1.4
+# NASA TR-R-100 von Karman (Haack C=0) nose pressure drag at fineness 3 (physics-notes 5.3)
+_VK_MACH = (0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 2.0, 3.0)
+_VK_CD = (0.0, 0.010, 0.027, 0.055, 0.070, 0.081, 0.095, 0.097, 0.091, 0.083)
+SEA_LEVEL = dict(rho=1.225, a=340.294, mu=1.7894e-5)
+
+
+def stagnation_cd(m: float) -> float:
+    """0.85 q_stag / q (physics-notes 5.3)."""
+    if m <= 1.0:
+        r = 1.0 + m * m / 4.0 + m ** 4 / 40.0
+    else:
+        r = 1.84 - 0.76 / m ** 2 + 0.166 / m ** 4 + 0.035 / m ** 6
+    return 0.85 * r
+
+
+def base_cd(m: float) -> float:
+    """Fleeman base drag coefficient on the base area."""
+    return 0.12 + 0.13 * m * m if m < 1.0 else 0.25 / m
+
+
+def skin_friction(re: float, m: float, rel_rough: float) -> float:
+    """Turbulent flat-plate C_f with roughness limit and compressibility (OpenRocket)."""
+    if re < 1e4:
+        cf = 1.48e-2
+    else:
+        cf = 1.0 / (1.50 * math.log(re) - 5.6) ** 2
+    if rel_rough > 0:
+        r_crit = 51.0 * rel_rough ** -1.039
+        cf_rough = 0.032 * rel_rough ** 0.2
+        if re > r_crit:
+            cf = cf_rough
+    else:
+        cf_rough = 0.0
+    if m < 1.0:
+        return cf * (1.0 - 0.1 * m * m)
+    turb = cf / (1.0 + 0.15 * m * m) ** 0.58
+    rough = cf_rough / (1.0 + 0.18 * m * m) if rel_rough > 0 else 0.0
+    return max(turb, rough)
+
+
+def _fin_cna_sub(m, fins: FinPlanform, a_ref):
+    beta = math.sqrt(max(1.0 - m * m, 1e-6))
+    s2 = fins.span ** 2
+    gc = math.cos(fins.midchord_sweep)
+    return 2.0 * math.pi * (s2 / a_ref) / (1.0 + math.sqrt(1.0 + (beta * s2 / (fins.area * gc)) ** 2))
+
+
+def _fin_cna_sup(m, fins: FinPlanform, a_ref, alpha=0.0):
+    """Busemann third-order normal force slope per fin, both surfaces (tip cone dropped)."""
+    b2 = m * m - 1.0
+    beta = math.sqrt(b2)
+    k1 = 2.0 / beta
+    k3 = ((GAMMA + 1) * m ** 8 + (2 * GAMMA ** 2 - 7 * GAMMA - 5) * m ** 6 + 10 * (GAMMA + 1) * m ** 4 + 8) / (6 * beta ** 7)
+    return (fins.area / a_ref) * 2.0 * (k1 + k3 * alpha * alpha)
+
+
+def _hermite(x, x0, x1, y0, y1, d0, d1):
+    h = x1 - x0
+    t = (x - x0) / h
+    h00, h10 = 2 * t ** 3 - 3 * t ** 2 + 1, t ** 3 - 2 * t ** 2 + t
+    h01, h11 = -2 * t ** 3 + 3 * t ** 2, t ** 3 - t ** 2
+    return h00 * y0 + h10 * h * d0 + h01 * y1 + h11 * h * d1
+
+
+def fin_cna_single(m, fins: FinPlanform, a_ref):
+    """Normal-force slope of one fin [1/rad on A_ref] across Mach, transonic cubic blend 0.9-1.5."""
+    lo, hi, e = 0.9, 1.5, 1e-4
+    if m <= lo:
+        return _fin_cna_sub(m, fins, a_ref)
+    if m >= hi:
+        return _fin_cna_sup(m, fins, a_ref)
+    y0, y1 = _fin_cna_sub(lo, fins, a_ref), _fin_cna_sup(hi, fins, a_ref)
+    d0 = (_fin_cna_sub(lo, fins, a_ref) - _fin_cna_sub(lo - e, fins, a_ref)) / e
+    d1 = (_fin_cna_sup(hi + e, fins, a_ref) - _fin_cna_sup(hi, fins, a_ref)) / e
+    return _hermite(m, lo, hi, y0, y1, d0, d1)
+
+
+def fin_cp_fraction(m, fins: FinPlanform):
+    """X_f / MAC (physics-notes 5.1): 0.25 subsonic, (AR b - 0.67)/(2 AR b - 1) at M >= 2, polynomial between."""
+    ar = 2.0 * fins.span ** 2 / fins.area
+    if m <= 0.5:
+        return 0.25
+    if m >= 2.0:
+        b = math.sqrt(m * m - 1.0)
+        return (ar * b - 0.67) / (2.0 * ar * b - 1.0)
+    den = (1.0 - 3.4641 * ar) ** 2
+    p = [9.16049 * (ar - 0.588838) * (ar - 0.20624) / den,
+         -31.6049 * (ar - 0.705375) * (ar - 0.198476) / den,
+         55.3086 * (ar - 0.711482) * (ar - 0.196772) / den,
+         -39.5062 * (ar - 0.72074) * (ar - 0.194245) / den,
+         12.8395 * (ar - 0.725688) * (ar - 0.19292) / den,
+         -1.58025 * (ar - 0.728769) * (ar - 0.192105) / den]
+    return sum(c * m ** i for i, c in enumerate(p))
+
+
+def nose_pressure_cd(m, fineness):
+    """Von Karman nose pressure drag (on A_ref), TR-R-100 data scaled to the fineness."""
+    if m <= _VK_MACH[0]:
+        return 0.0
+    cd3 = float(np.interp(m, _VK_MACH, _VK_CD))
+    if cd3 <= 0:
+        return 0.0
+    cs = stagnation_cd(m)
+    return cs * (cd3 / cs) ** (math.log(fineness + 1.0) / math.log(4.0))
+
+
+def fin_le_cd(m, le="rounded"):
+    if le == "square":
+        return stagnation_cd(m)
+    if le == "airfoil":
+        return 0.0
+    if m < 0.9:
+        return (1.0 - m * m) ** -0.417 - 1.0
+    if m < 1.0:
+        return 1.0 - 1.785 * (m - 0.9)
+    return 1.214 - 0.502 / m ** 2 + 0.1095 / m ** 4
+
+
+def axial_alpha_factor(alpha):
+    """C_A(alpha)/C_A(0): 1 at 0, 1.3 at 17 deg with zero slope at both (cubic), physics-notes 5.3."""
+    a = min(abs(alpha), math.radians(17.0)) / math.radians(17.0)
+    return 1.0 + 0.3 * (3 * a * a - 2 * a ** 3)
+
+
+class Generator:
+    """Build an :class:`AeroDatabase` for a vehicle.
+
+    Parameters
+    ----------
+    cfg : MissionConfig
+    mass_model : MassModel, used for the CG at each of the mass points.
+    """
+
+    def __init__(self, cfg, mass_model):
+        self.cfg = cfg
+        v = cfg.vehicle
+        self.out = Outline.from_vehicle(v)
+        self.fins = FinPlanform.from_vehicle(v)
+        self.d = v.body.diameter_m
+        self.a_ref = math.pi * self.d ** 2 / 4.0
+        self.mass_model = mass_model
+        self.le = v.fins.leading_edge
+        self.cant = math.radians(v.fins.cant_deg)
+
+    # ------------------------------------------------------------------ normal force
+    def components(self, m):
+        """[(name, CN_alpha [1/rad], x_cp [m])] of the linear normal-force terms at Mach m."""
+        o, a_ref = self.out, self.a_ref
+        x, r = o.segment("nose")
+        area = np.pi * r ** 2
+        vol = float(np.trapezoid(area, x))
+        comps = [("nose", 2.0 * (area[-1] - area[0]) / a_ref, o.nose_length - vol / area[-1])]
+        if o.boattail_length > 0:
+            xb, rb = o.segment("boattail")
+            ab = np.pi * rb ** 2
+            vb = float(np.trapezoid(ab, xb))
+            lb = o.boattail_length
+            comps.append(("boattail", 2.0 * (ab[-1] - ab[0]) / a_ref,
+                          xb[0] + (lb * ab[-1] - vb) / (ab[-1] - ab[0])))
+        f = self.fins
+        kt = 1.0 + f.body_radius / (f.span + f.body_radius)
+        n = f.count
+        mult = (n / 2.0 if n >= 3 else 1.0) * {5: 0.948, 6: 0.913, 7: 0.854, 8: 0.810}.get(n, 1.0)
+        cna_f = kt * mult * fin_cna_single(m, f, a_ref)
+        x_f = f.root_le_x + f.mac_le_x + fin_cp_fraction(m, f) * f.mac
+        comps.append(("fins", cna_f, x_f))
+        return comps
+
+    def body_lift(self):
+        """Galejs body lift: (K A_plan / A_ref, planform centroid x)."""
+        x = np.linspace(0.0, self.out.length, 4001)
+        r = self.out.r(x)
+        a_plan = float(np.trapezoid(2 * r, x))
+        xc = float(np.trapezoid(2 * r * x, x) / a_plan)
+        return 1.1 * a_plan / self.a_ref, xc
+
+    def normal(self, m, alpha):
+        """(C_N, x_cp) at Mach m and incidence alpha >= 0 [rad]."""
+        comps = self.components(m)
+        k_bl, x_bl = self.body_lift()
+        sa = math.sin(alpha)
+        cn_list = [(cna * (sa / alpha if alpha > 0 else 1.0) * alpha, x) for _, cna, x in comps]
+        cn_list.append((k_bl * sa * sa, x_bl))
+        cn = sum(c for c, _ in cn_list)
+        moment = sum(c * x for c, x in cn_list)
+        return cn, (moment / cn if cn != 0 else comps[0][2])
+
+    # ------------------------------------------------------------------ drag
+    def drag0(self, m, power_on: bool):
+        """Zero-incidence drag coefficient on A_ref."""
+        o, f, a_ref = self.out, self.fins, self.a_ref
+        L = o.length
+        speed = m * SEA_LEVEL["a"]
+        re = SEA_LEVEL["rho"] * speed * L / SEA_LEVEL["mu"]
+        cf = skin_friction(re, m, self.cfg.aero.surface_roughness_m / L)
+        x = np.linspace(0.0, L, 4001)
+        r = o.r(x)
+        a_wet_body = float(np.trapezoid(2 * np.pi * r * np.sqrt(1 + np.gradient(r, x) ** 2), x))
+        fineness = L / self.d
+        a_wet_fins = 2.0 * f.count * f.area
+        cd_fric = cf * ((1 + 1 / (2 * fineness)) * a_wet_body + (1 + 2 * f.thickness / f.mac) * a_wet_fins) / a_ref
+        cd_nose = nose_pressure_cd(m, o.nose_length / self.d)
+        a_base = math.pi * o.aft_radius ** 2
+        if power_on:
+            a_base = max(a_base - math.pi * self.cfg.vehicle.motor.case_radius_m ** 2, 0.0)
+        cd_base = base_cd(m) * a_base / a_ref
+        # boattail pressure drag (gamma_b = l / (d1 - d2))
+        dd = 2 * (o.radius - o.aft_radius)
+        cd_bt = 0.0
+        if o.boattail_length > 0 and dd > 0:
+            gb = o.boattail_length / dd
+            fac = 1.0 if gb < 1 else ((3 - gb) / 2 if gb < 3 else 0.0)
+            cd_bt = fac * base_cd(m) * (math.pi * (o.radius ** 2 - o.aft_radius ** 2)) / a_ref
+        sweep_le = math.atan2(f.sweep_length, f.span)
+        a_fin_front = f.count * f.thickness * f.span
+        cd_fin_le = fin_le_cd(m, self.le) * math.cos(sweep_le) ** 2 * a_fin_front / a_ref
+        cd_fin_te = (base_cd(m) / 2 if self.le == "rounded" else base_cd(m)) * a_fin_front / a_ref
+        cd_wave = 0.0
+        if m > 1.0:
+            beta = math.sqrt(max(m * m - 1.0, 1.2 ** 2 - 1.0))
+            ramp = min((m - 1.0) / 0.2, 1.0)
+            cd_wave = ramp * 4.0 * (f.thickness / f.mac) ** 2 / beta * f.count * f.area / a_ref
+        rb = self.cfg.vehicle.rail_buttons
+        ratio = rb.height_m / rb.diameter_m
+        cd_buttons = (max(1.3 - 0.3 * ratio, 1.0) * stagnation_cd(m) * rb.count * rb.diameter_m * rb.height_m / a_ref)
+        return cd_fric + cd_nose + cd_base + cd_bt + cd_fin_le + cd_fin_te + cd_wave + cd_buttons
+
+    # ------------------------------------------------------------------ damping
+    def damping(self, m, x_cg):
+        """(C_mq, C_lp): pitch damping about the CG and fin roll damping, per unit rate d/2V."""
+        cmq = 0.0
+        for _, cna, x in self.components(m):
+            cmq -= 2.0 * cna * ((x - x_cg) / self.d) ** 2
+        f = self.fins
+        y, c, _, dy = f.strips(200)
+        if m < 0.9:
+            cna0 = 2 * math.pi / math.sqrt(1 - m * m)
+        elif m > 1.5:
+            cna0 = 4.0 / math.sqrt(m * m - 1)
+        else:
+            lo, hi = 2 * math.pi / math.sqrt(1 - 0.81), 4.0 / math.sqrt(1.25)
+            cna0 = lo + (hi - lo) * (m - 0.9) / 0.6
+        s = float(np.sum(c * y * y * dy))
+        clp = -2.0 * f.count * cna0 * s / (self.a_ref * self.d ** 2)
+        return cmq, clp
+
+    def roll_forcing(self, m):
+        f = self.fins
+        cna1 = fin_cna_single(m, f, self.a_ref)
+        kt = 1.0 + f.body_radius / (f.span + f.body_radius)
+        return f.count * (f.mac_span_y + f.body_radius) * kt * cna1 * self.cant / self.d
+
+    # ------------------------------------------------------------------ database
+    def build(self) -> AeroDatabase:
+        ac = self.cfg.aero
+        mach = np.array(ac.mach_points, dtype=float)
+        inc = np.radians(np.array(ac.alpha_points_deg, dtype=float))
+        mm = self.mass_model
+        p0 = mm.motor.propellant_mass_kg
+        props = np.linspace(0.0, p0, ac.mass_points)
+        mass_props = []
+        for mp in props:
+            # CG depends only on the propellant left; find the time with that propellant mass
+            mass_props.append(_props_with_propellant(mm, mp))
+        masses = np.array([p.mass for p in mass_props])
+        cgs = np.array([p.x_cg for p in mass_props])
+        nM, nA, nK = len(mach), len(inc), len(masses)
+        t = {k: np.zeros(s) for k, s in (("ca_off", (nM, nA)), ("ca_on", (nM, nA)), ("cn", (nM, nA)),
+                                          ("cy", (nM, nA)), ("cm", (nK, nM, nA)), ("cn_yaw", (nK, nM, nA)),
+                                          ("cmq", (nK, nM)), ("cnr", (nK, nM)), ("clp", (nM,)),
+                                          ("cl_cant", (nM,)))}
+        for i, m in enumerate(mach):
+            cd_off, cd_on = self.drag0(m, False), self.drag0(m, True)
+            _, clp = self.damping(m, cgs[0])
+            t["clp"][i] = clp
+            t["cl_cant"][i] = self.roll_forcing(m)
+            for j, a in enumerate(inc):
+                cn, xcp = self.normal(m, a)
+                fa = axial_alpha_factor(a)
+                t["ca_off"][i, j] = cd_off * fa
+                t["ca_on"][i, j] = cd_on * fa
+                t["cn"][i, j] = cn
+                t["cy"][i, j] = -cn
+                for k, xcg in enumerate(cgs):
+                    cm = cn * (xcg - xcp) / self.d
+                    t["cm"][k, i, j] = cm
+                    t["cn_yaw"][k, i, j] = -cm
+            for k, xcg in enumerate(cgs):
+                cmq, _ = self.damping(m, xcg)
+                t["cmq"][k, i] = cmq
+                t["cnr"][k, i] = cmq
+        return AeroDatabase(self.a_ref, self.d, mach, inc, masses, cgs, t)
+
+
+def _props_with_propellant(mm, mp):
+    """Mass properties of the vehicle with `mp` kg of propellant left."""
+    motor = mm.motor
+    ts, ms = motor.propellant_time_s, motor.propellant_kg
+    # propellant decreases monotonically: invert by interpolation
+    t = float(np.interp(-mp, [-v for v in ms], ts))
+    return mm.at(t)

@@ -1,0 +1,131 @@
+# Ad Astra II on a Cesaroni O3400 Imax, launched at 85 degrees: the case study of
+# "High-Fidelity Dynamics Modelling for the Design of a High-Altitude Supersonic
+# Sounding Rocket" (the paper). Table and section numbers below are the paper's.
+# Every value the paper leaves open is marked ASSUMED with the reason.
+mission:
+  name: ad_astra_ii_nominal
+  seed: 20261212
+  exchange_step_s: 0.01          # lockstep exchange step (DESIGN.md default)
+  integration_substeps: 2        # RK4 sub-steps per exchange step (eq. 8), 5 ms
+  max_time_s: 1500.0             # safety stop; the nominal flight lands well before
+  co_simulation: coefficient_hold  # aero coefficients + slopes held, loads re-evaluated per RK4 stage
+  participant_timeout_s: 5.0     # wall-clock time a participant may be silent in lockstep
+
+launch:
+  # ASSUMED: the paper names Victoria, Australia, not the site.
+  latitude_deg: -36.85
+  longitude_deg: 143.75
+  altitude_m: 220.0              # above the WGS-84 ellipsoid
+  elevation_deg: 85.0            # Section 3.7
+  azimuth_deg: 0.0               # ASSUMED: north
+  rail_length_m: 6.0             # ASSUMED: not given; a 6 m rail is usual for a 98 mm O motor
+
+earth:
+  model: wgs84                   # 'spherical' = the paper's spherical gravitation, for comparison
+  rotation: true
+
+environment:
+  atmosphere: us76
+  wind:
+    model: none                  # nominal flight: no wind (Section 3.7 comparison)
+
+vehicle:
+  name: Ad Astra II
+  materials:                     # Table 7
+    s_glass: {density_kgpm3: 2480.0, youngs_modulus_pa: 8.55e+10, poisson_ratio: 0.22}
+    al_6061_t6: {density_kgpm3: 2700.0, youngs_modulus_pa: 6.89e+10, poisson_ratio: 0.33}
+  nose:
+    length_m: 0.695              # Table 4
+    shape: von_karman            # ASSUMED: the nose shape is not given
+    material: s_glass
+  body:
+    diameter_m: 0.131            # Table 4
+    length_m: 2.115
+    wall_thickness_m: 0.00191
+    material: s_glass
+  boattail:
+    length_m: 0.131              # Table 4
+    aft_diameter_m: 0.104        # ASSUMED: just over the 98 mm motor case
+    material: al_6061_t6         # Section 3.8: the boattail is aluminium
+  fins:
+    count: 3
+    root_chord_m: 0.445          # Table 4, exposed
+    tip_chord_m: 0.075
+    span_m: 0.195                # "exposed fin surface area 0.152 m^2" read as three fins: 0.152/3/((0.445+0.075)/2)
+    sweep_length_m: 0.370        # ASSUMED: unswept trailing edge (root - tip chord)
+    thickness_m: 0.0051
+    root_leading_edge_from_nose_m: 2.365  # ASSUMED: root trailing edge at the body-tube aft end (2.810 m)
+    leading_edge: rounded
+    material: s_glass
+  rail_buttons:                  # ASSUMED: two 1515-size buttons (15.9 mm x 12.2 mm)
+    count: 2
+    diameter_m: 0.0159
+    height_m: 0.0122
+  components:
+    # Tables 8 and 9. Table 9's radii for the main chute, avionics and payload exceed the
+    # tube's inner radius (63.6 mm), so they are read as diameters; inertias follow from the
+    # dimensions as solid cylinders (Table 9's payload 176 kg m^2 is impossible for 4.4 kg
+    # in 0.65 m: its dimensions give about 0.17 kg m^2).
+    - {name: drogue_chute, mass_kg: 0.045, length_m: 0.08, radius_m: 0.0225, position_from_nose_m: 0.235}
+    - {name: main_chute, mass_kg: 0.879, length_m: 0.21, radius_m: 0.060, position_from_nose_m: 0.694}
+    - {name: avionics, mass_kg: 1.4, length_m: 0.4, radius_m: 0.062, position_from_nose_m: 1.19}
+    - {name: payload, mass_kg: 4.4, length_m: 0.65, radius_m: 0.0545, position_from_nose_m: 1.59}
+    # Internal structure from its geometry (computed, S-glass 2480 kg/m^3):
+    # motor mount tube OD 102 mm x 1.91 mm x 1.239 m -> 1.87 kg; centring rings (Table 4,
+    # 4.67 mm) between 102 mm and the 127.2 mm tube bore, three of them -> 0.13 kg.
+    - {name: motor_mount_tube, mass_kg: 1.87, length_m: 1.239, radius_m: 0.051, position_from_nose_m: 2.4275}
+    - {name: centring_rings, mass_kg: 0.13, length_m: 1.0, radius_m: 0.0635, position_from_nose_m: 2.40}
+    # CLOSURE (DESIGN.md): couplers, bulkheads, recovery hardware, fasteners. Sized so that
+    # the dry mass and CG reproduce the paper's CG travel 2.0965 m -> 1.9288 m (Section 3.2)
+    # with the motor file's 11.272 kg of propellant at 2.4275 m.
+    - {name: other_hardware, mass_kg: 0.772, length_m: 0.3, radius_m: 0.06, position_from_nose_m: 2.355}
+  motor:
+    eng_file: motors/Cesaroni_O3400-IM.eng
+    rse_file: motors/Cesaroni_O3400-IM.rse   # propellant mass column (not Table 10, whose masses sit one row late)
+    position_from_nose_m: 2.4275   # Table 8
+    grain_outer_radius_m: 0.0392125          # Table 11
+    grain_initial_inner_radius_m: 0.0176456
+    grain_length_m: 1.238504
+    case_radius_m: 0.049
+    thrust_misalignment_pitch_deg: 0.0
+    thrust_misalignment_yaw_deg: 0.0
+
+aero:
+  database: generated            # semi-empirical generator (rocket_aero); or a database file
+  surface_roughness_m: 2.0e-5   # mass-production paint (Hoerner, physics-notes 5.3)
+  mach_points: [0.0, 0.3, 0.5, 0.7, 0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.15, 1.2, 1.5, 2.2, 2.6]  # Section 3.3, plus 0 for the pad and descent
+  alpha_points_deg: [0.0, 1.2, 2.4, 4.0]   # Section 3.3 incidences, extended to 4 deg
+  mass_points: 16                # moment tables across 16 CG positions (Section 2.3.2)
+
+recovery:
+  drogue:
+    type: disk_gap_band          # Section 3.4
+    cd0: 0.55                    # Section 3.4, mid-range of Table 2
+    diameter_m: 0.9              # ASSUMED: ~32 m/s at sea level for 22.3 kg (eq. 32)
+    inflation_exponent: 1.0      # beta = 1, slotted canopy (eq. 30)
+    fill_index_n: 8.0            # ASSUMED: n of eq. 31; Knacke's ribbon value (no DGB value was found)
+    trigger: apogee
+    deploy_delay_s: 1.0          # ASSUMED: ejection delay after apogee detection
+  main:
+    type: disk_gap_band          # Section 3.4: the DGB "can act ... also as a main chute"
+    cd0: 0.55
+    diameter_m: 3.0              # ASSUMED: ~10 m/s at touchdown
+    inflation_exponent: 1.0
+    fill_index_n: 8.0
+    trigger: altitude
+    deploy_altitude_m: 450.0     # above the launch site
+    deploy_delay_s: 0.0
+
+sensors:
+  imu:
+    frame_id: imu_link
+    accel_noise_density_mps2_per_rthz: 6.9e-4  # ICM-42688-P, 70 ug/rtHz
+    gyro_noise_density_radps_per_rthz: 4.9e-5  # ICM-42688-P, 2.8 mdps/rtHz
+  gnss:
+    frame_id: gnss_link
+    rate_hz: 10.0
+    horizontal_sigma_m: 1.5
+    vertical_sigma_m: 3.0
+
+recorder:
+  output_dir: runs

@@ -1,0 +1,1 @@
+"""Launcher, recorder, in-process runner, config and CLI of the rocket twin."""

@@ -1,0 +1,77 @@
+"""rocket-twin: command-line entry of the digital twin.
+
+  rocket-twin run      [--config FILE] [--name NAME] [--runs-dir DIR]   fly through the node graph, record MCAP
+  rocket-twin fly      [--config FILE] [--mode lockstep|monolithic]     fly in one process (no DDS)
+  rocket-twin validate [--config FILE]                                   check a mission file
+  rocket-twin summary  FILE.mcap                                         summary of a recorded run
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+def default_config() -> Path:
+    here = Path(__file__).resolve()
+    for base in (here.parents[1], *here.parents):
+        for cand in (base / "config" / "ad_astra_ii.yaml", base / "share" / "rocket_bringup" / "config" / "ad_astra_ii.yaml"):
+            if cand.is_file():
+                return cand
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        return Path(get_package_share_directory("rocket_bringup")) / "config" / "ad_astra_ii.yaml"
+    except Exception:
+        return Path("ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="rocket-twin", description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    for name in ("run", "fly", "validate"):
+        p = sub.add_parser(name)
+        p.add_argument("--config", type=Path, default=None, help="mission YAML (default: the Ad Astra II)")
+        if name in ("run", "fly"):
+            p.add_argument("--name", default=None, help="run name (default: mission.name)")
+            p.add_argument("--runs-dir", default=None, help="parent folder of runs/<name>/ (default: recorder.output_dir)")
+        if name == "run":
+            p.add_argument("--domain-id", type=int, default=None)
+        if name == "fly":
+            p.add_argument("--mode", choices=("lockstep", "monolithic"), default="lockstep")
+    p = sub.add_parser("summary")
+    p.add_argument("mcap", type=Path)
+    args = ap.parse_args(argv)
+
+    from rocket_core.config import ConfigError, load_config
+    from rocket_core.results import format_summary, summarize
+    cfg_path = getattr(args, "config", None) or default_config()
+    if args.cmd == "run":
+        from .launcher import main_run
+        return main_run(cfg_path, args.name, args.runs_dir, args.domain_id)
+    if args.cmd == "summary":
+        from .flight_from_mcap import flight_from_mcap
+        if not args.mcap.is_file():
+            print(f"summary: {args.mcap}: file not found", file=sys.stderr)
+            return 2
+        print(format_summary(summarize(flight_from_mcap(args.mcap)), str(args.mcap)))
+        return 0
+    try:
+        cfg = load_config(cfg_path)
+    except ConfigError as exc:
+        print(str(exc), file=sys.stderr)
+        return 2
+    if args.cmd == "validate":
+        print(f"{cfg_path}: valid ({cfg.vehicle.name}, {cfg.mission.name})")
+        return 0
+    from .inprocess import run_inprocess
+    res = run_inprocess(cfg, mode=args.mode)
+    s = summarize(res)
+    out = Path(args.runs_dir or cfg.recorder.output_dir) / (args.name or cfg.mission.name + f"_inprocess_{args.mode}")
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "summary.json").write_text(s.to_json())
+    print(format_summary(s, f"In-process flight ({args.mode}) -> {out / 'summary.json'}"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,55 @@
+"""Read a recorded run back into a FlightResult with ``rosbags`` (independent of rclpy)."""
+from __future__ import annotations
+
+from pathlib import Path
+from types import SimpleNamespace
+
+from rosbags.highlevel import AnyReader
+
+from rocket_core.results import RowRecorder
+from rocket_core.types import FlightEvent
+
+TOPICS = ("/rocket/state", "/rocket/aero_loads", "/rocket/events")
+
+
+def _stamp(h) -> float:
+    return h.stamp.sec + h.stamp.nanosec * 1e-9
+
+
+def flight_from_mcap(path: Path):
+    """FlightResult of the run recorded in `path` (one row per step with state and aero)."""
+    states, aeros, events = {}, {}, []
+    with AnyReader([Path(path)]) as reader:
+        conns = [c for c in reader.connections if c.topic in TOPICS]
+        for conn, _, raw in reader.messages(connections=conns):
+            msg = reader.deserialize(raw, conn.msgtype)
+            if conn.topic == "/rocket/state":
+                states[msg.step] = msg
+            elif conn.topic == "/rocket/aero_loads":
+                aeros[msg.step] = msg
+            else:
+                events.append(FlightEvent(msg.name, _stamp(msg.header), msg.step, msg.value, msg.source_node))
+    steps = sorted(set(states) & set(aeros))
+    if not steps:
+        raise ValueError(f"{path}: no step with both /rocket/state and /rocket/aero_loads")
+    rec = RowRecorder()
+    for k in steps:
+        s, a = states[k], aeros[k]
+        vs = SimpleNamespace(t=_stamp(s.header), latitude_deg=s.latitude_deg, longitude_deg=s.longitude_deg,
+                             height_agl_m=s.height_agl_m, velocity_ned=tuple(s.velocity_ned_mps), mass=s.mass_kg,
+                             thrust=s.thrust_n)
+        coef = SimpleNamespace(mach=a.mach, alpha=a.alpha_rad, beta=a.beta_rad, mach_clamped=a.mach_clamped)
+        rec.add(vs, SimpleNamespace(coefficients=coef, dynamic_pressure=a.dynamic_pressure_pa))
+    rec.events = events
+    last = states[steps[-1]]
+    final = tuple(last.position_ecef_m) + tuple(last.velocity_ecef_mps) + tuple(last.quaternion_body_to_ecef) + \
+        tuple(last.omega_body_frd_radps)
+    return rec.result(final_state=tuple(float(v) for v in final))
+
+
+def topic_counts(path: Path) -> dict:
+    """Messages per topic, read with rosbags."""
+    with AnyReader([Path(path)]) as reader:
+        return {c.topic: c.msgcount for c in reader.connections}
+
+

@@ -1,0 +1,84 @@
+"""In-process runner: the same model steps in the same order as the graph, without DDS.
+
+``mode='lockstep'`` reproduces the node graph exactly (same held-loads scheme), so
+the two runners agree to round-off. ``mode='monolithic'`` is the reference of the
+co-simulation error: environment, aero and parachute are evaluated at every RK4 stage.
+"""
+from __future__ import annotations
+
+from rocket_aero.model import AeroModel
+from rocket_core import frames
+from rocket_core.loadmodel import parachute_force
+from rocket_core.results import RowRecorder
+from rocket_dynamics.model import DynamicsModel
+from rocket_env.model import EnvironmentModel
+from rocket_recovery.parachute import RecoveryModel
+from rocket_virtual_sensor.model import SensorModel
+
+
+class Models:
+    """All models of one mission, built once."""
+
+    def __init__(self, cfg):
+        self.cfg = cfg
+        self.dynamics = DynamicsModel(cfg)
+        self.environment = EnvironmentModel(cfg)
+        self.aero = AeroModel(cfg, self.dynamics.mass)
+        self.recovery = RecoveryModel(cfg)
+        self.sensor = SensorModel(cfg, self.dynamics.earth.omega)
+
+
+class Monolithic:
+    """Loads evaluated from the models at every RK4 stage (the co-simulation reference)."""
+
+    def __init__(self, models, chute):
+        self.m = models
+        self.chute = chute
+        self.h0 = models.cfg.launch.altitude_m
+
+    def __call__(self, t, y, c_be, mp):
+        lat, lon, h = frames.ecef_to_geodetic(y[0], y[1], y[2])
+        env = self.m.environment.sample(t, 0, h, h - self.h0)
+        wind = frames.rotate(frames.dcm_ned_to_ecef(lat, lon), env.wind_ned)
+        va = frames.rotate_t(c_be, (y[3] - wind[0], y[4] - wind[1], y[5] - wind[2]))
+        f, m, _, _, _ = self.m.aero.evaluate(va, y[10:13], mp.mass, self.m.dynamics.thrust(t), env)
+        p = parachute_force(self.chute, t, va, env.density)
+        return (f[0] + p[0], f[1] + p[1], f[2] + p[2]), m
+
+
+def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | None = None):
+    """Fly a mission in one process.
+
+    Parameters
+    ----------
+    cfg : MissionConfig
+    mode : 'lockstep' or 'monolithic'
+    on_step : callable(k, state, env, aero, rec, sensors, events), optional
+        Called once per exchange step with every model output of that step.
+
+    Returns
+    -------
+    FlightResult
+    """
+    m = models or Models(cfg)
+    dyn = m.dynamics
+    s = dyn.initial_state()
+    rs = m.recovery.initial_state()
+    rec_rows = RowRecorder()
+    pending = []
+    while True:
+        vs = dyn.observe(s)                          # 1
+        env = m.environment.step(vs)                 # 2
+        aero = m.aero.step(vs, env)                  # 3
+        rs, rec, ev_r = m.recovery.step(rs, vs, env)  # 4
+        sens = m.sensor.step(vs)                     # 5
+        events = pending + ev_r
+        rec_rows.add(vs, aero)
+        rec_rows.events.extend(events)
+        if on_step is not None:
+            on_step(s.step, vs, env, aero, rec, sens, events)
+        if dyn.finished(s):
+            break
+        loads = Monolithic(m, rec.chute) if mode == "monolithic" else None
+        s, pending = dyn.advance(s, aero, rec, env, loads=loads)   # 7
+    return rec_rows.result(final_state=s.y, seed=cfg.mission.seed, config_name=cfg.mission.name)

@@ -1,0 +1,191 @@
+"""The project's own launcher: starts, watches and stops the node graph (launch_ros is not on PyPI).
+
+Each participant of the schedule runs as its own process from
+``install/<pkg>/lib/<pkg>/<exe>``, on an isolated ROS domain with localhost discovery.
+The launcher validates the config before anything starts, stops the whole graph as
+soon as any node dies (naming it), forwards SIGINT for a clean stop, repairs the MCAP
+file if the recorder itself was killed, and writes the run summary.
+"""
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from rocket_core.config import ConfigError, load_config
+from rocket_core.schedule import EXECUTABLES, PARTICIPANTS, TOPICS
+
+from . import mcap_io
+
+EXIT_INTERRUPTED = 130
+STOP_GRACE_S = 5.0
+
+
+def find_executable(pkg: str, exe: str) -> Path:
+    """install/<pkg>/lib/<pkg>/<exe>, searched on AMENT_PREFIX_PATH (as ros2 run does)."""
+    for prefix in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep):
+        if prefix:
+            p = Path(prefix) / "lib" / pkg / exe
+            if p.is_file():
+                return p
+    raise FileNotFoundError(f"executable {exe} of package {pkg} not found on AMENT_PREFIX_PATH; "
+                            f"run 'make build' and source ros2_ws/install/setup.sh")
+
+
+@dataclass
+class GraphResult:
+    code: int
+    run_dir: Path
+    mcap: Path
+    message: str
+    failed_node: str = ""
+    wall_s: float = 0.0
+
+
+class Graph:
+    """A running node graph."""
+
+    def __init__(self, config_path: Path, run_dir: Path, domain_id: int):
+        self.config_path = Path(config_path).resolve()
+        self.run_dir = run_dir
+        self.log_dir = run_dir / "logs"
+        self.log_dir.mkdir(parents=True, exist_ok=True)
+        self.env = dict(os.environ)
+        self.env["ROS_DOMAIN_ID"] = str(domain_id)
+        self.env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+        self.env["PYTHONUNBUFFERED"] = "1"
+        self.procs = {}
+        self.logs = {}
+
+    def start(self):
+        for name in PARTICIPANTS:
+            pkg, exe = EXECUTABLES[name]
+            cmd = [str(find_executable(pkg, exe)), "--ros-args", "-p", f"config_file:={self.config_path}"]
+            if name == "recorder":
+                cmd += ["-p", f"run_dir:={self.run_dir.resolve()}"]
+            log = open(self.log_dir / f"{name}.log", "wb")
+            self.logs[name] = log
+            self.procs[name] = subprocess.Popen(cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT,
+                                                stdin=subprocess.DEVNULL, start_new_session=True)
+
+    def signal_all(self, sig, names=None):
+        for name, p in self.procs.items():
+            if (names is None or name in names) and p.poll() is None:
+                try:
+                    os.killpg(p.pid, sig)
+                except ProcessLookupError:
+                    pass
+
+    def stop(self, grace=STOP_GRACE_S):
+        """SIGINT everything still running (recorder closes its file), then SIGKILL after `grace`."""
+        self.signal_all(signal.SIGINT)
+        t_end = time.monotonic() + grace
+        while time.monotonic() < t_end and any(p.poll() is None for p in self.procs.values()):
+            time.sleep(0.05)
+        self.signal_all(signal.SIGKILL)
+        for p in self.procs.values():
+            p.wait()
+        for f in self.logs.values():
+            f.close()
+
+    def log_tail(self, name, lines=8) -> str:
+        try:
+            text = (self.log_dir / f"{name}.log").read_text(errors="replace").strip().splitlines()
+        except FileNotFoundError:
+            return ""
+        return "\n".join("    " + line for line in text[-lines:])
+
+
+def describe_exit(rc: int) -> str:
+    if rc < 0:
+        try:
+            return f"killed by {signal.Signals(-rc).name}"
+        except ValueError:
+            return f"killed by signal {-rc}"
+    return f"exited with code {rc}"
+
+
+def run_graph(config_path, name: str | None = None, runs_dir: str | None = None, domain_id: int | None = None,
+              wall_timeout_s: float | None = None, quiet: bool = False) -> GraphResult:
+    """Fly the mission of `config_path` through the node graph and record it.
+
+    Returns a :class:`GraphResult`; its ``code`` is 0 for a completed flight, 2 for an
+    invalid config, 130 after SIGINT, and 1 when a node failed (``failed_node`` names it).
+    """
+    t0 = time.monotonic()
+    cfg = load_config(config_path)      # raises ConfigError before anything starts
+    name = name or cfg.mission.name
+    base = Path(runs_dir) if runs_dir else Path(cfg.recorder.output_dir)
+    run_dir = base / name
+    run_dir.mkdir(parents=True, exist_ok=True)
+    mcap_path = run_dir / f"{cfg.mission.name}.mcap"
+    for stale in (mcap_path, run_dir / "metadata.yaml", run_dir / "summary.json"):
+        if stale.exists():
+            stale.unlink()
+    domain = domain_id if domain_id is not None else 10 + os.getpid() % 200
+    graph = Graph(config_path, run_dir, domain)
+    interrupted = {"flag": False}
+
+    def on_sigint(signum, frame):
+        interrupted["flag"] = True
+    old = signal.signal(signal.SIGINT, on_sigint)
+    code, message, failed = 0, "flight completed", ""
+    try:
+        graph.start()
+        while True:
+            time.sleep(0.05)
+            if interrupted["flag"]:
+                code, message = EXIT_INTERRUPTED, "interrupted (SIGINT): graph stopped, recording closed"
+                break
+            rcs = {n: p.poll() for n, p in graph.procs.items()}
+            bad = {n: rc for n, rc in rcs.items() if rc not in (None, 0)}
+            if bad:
+                # the first to fail is the cause; the dynamics node's exit explains a lockstep timeout
+                failed = next(iter(bad))
+                rc = bad[failed]
+                outs = [t.name for t in TOPICS.values() if failed in t.producers]
+                message = f"node '{failed}' {describe_exit(rc)}; its topics {', '.join(outs)} stopped"
+                tail = graph.log_tail(failed)
+                if tail:
+                    message += f"\n  last lines of {graph.log_dir / (failed + '.log')}:\n{tail}"
+                code = 1
+                break
+            if rcs["dynamics"] == 0 and rcs["recorder"] == 0:
+                break
+            if wall_timeout_s is not None and time.monotonic() - t0 > wall_timeout_s:
+                code, message = 1, f"wall-clock limit of {wall_timeout_s:.0f} s reached"
+                break
+    finally:
+        graph.stop()
+        signal.signal(signal.SIGINT, old)
+    if mcap_path.exists() and not mcap_io.is_complete(mcap_path):
+        kept = mcap_io.recover(mcap_path)
+        message += f"\n  recorder did not close {mcap_path}; recovered {kept} complete messages"
+    return GraphResult(code, run_dir, mcap_path, message, failed, time.monotonic() - t0)
+
+
+def main_run(config_path, name=None, runs_dir=None, domain_id=None) -> int:
+    """CLI body of ``rocket-twin run``: fly, then print and save the summary."""
+    from rocket_core.results import format_summary, summarize
+    from .flight_from_mcap import flight_from_mcap
+    try:
+        res = run_graph(config_path, name, runs_dir, domain_id)
+    except ConfigError as exc:
+        print(str(exc), file=sys.stderr)
+        return 2
+    print(res.message, file=sys.stderr if res.code else sys.stdout)
+    if res.mcap.exists():
+        try:
+            flight = flight_from_mcap(res.mcap)
+        except Exception as exc:   # a run stopped before step 0 has nothing to summarise
+            print(f"no summary: {exc}", file=sys.stderr)
+            return res.code
+        s = summarize(flight)
+        (res.run_dir / "summary.json").write_text(s.to_json())
+        print(format_summary(s, f"Summary of {res.run_dir} ({'complete' if res.code == 0 else 'partial'})"))
+        print(f"MCAP: {res.mcap}   summary: {res.run_dir / 'summary.json'}   wall time {res.wall_s:.1f} s")
+    return res.code

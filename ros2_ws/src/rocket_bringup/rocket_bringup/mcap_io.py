@@ -1,0 +1,191 @@
+"""rosbag2-compatible MCAP writing, crash recovery, and reading a run back as a FlightResult.
+
+Writer: profile ``ros2``, one ``ros2msg`` schema per type with the full dependency text
+(as rosbag2's LocalMessageDefinitionSource builds it), ``cdr`` channels carrying
+``offered_qos_profiles`` and ``topic_type_hash``, log time = publish time = sim time,
+a ``rosbag2`` metadata record, and a ``metadata.yaml`` beside the file.
+Reader: ``rosbags`` (AnyReader), an implementation independent of rclpy.
+"""
+from __future__ import annotations
+
+import json
+import os
+import re
+import struct
+import sys
+from pathlib import Path
+
+import yaml
+from mcap.well_known import MessageEncoding, Profile, SchemaEncoding
+from mcap.writer import CompressionType, Writer
+
+PRIMITIVES = {"bool", "byte", "char", "float32", "float64", "int8", "uint8", "int16", "uint16", "int32", "uint32",
+              "int64", "uint64", "string", "wstring"}
+FIELD_RE = re.compile(r"(?:^|\n)\s*([a-zA-Z0-9_/]+)(?:\[[^\]]*\])?\s+")
+TYPE_RE = re.compile(r"^([a-zA-Z0-9_]+)/(?:msg/)?([a-zA-Z0-9_]+)$")
+
+
+def share_dirs():
+    pre = [p for p in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep) if p]
+    return [os.path.join(p, "share") for p in pre] + [os.path.join(sys.prefix, "share")]
+
+
+def msg_path(type_name: str, ext: str = ".msg") -> str:
+    pkg, name = TYPE_RE.match(type_name).groups()
+    for d in share_dirs():
+        p = os.path.join(d, pkg, "msg", name + ext)
+        if os.path.exists(p):
+            return p
+    raise FileNotFoundError(f"message definition of {type_name} not found under {share_dirs()}")
+
+
+def _strip_comments(text: str) -> str:
+    return "\n".join(line.split("#")[0] for line in text.splitlines())
+
+
+def full_text(type_name: str) -> str:
+    """The complete ros2msg definition: root text, then each dependency once, alphabetical."""
+    seen = set()
+
+    def rec(tn):
+        text = Path(msg_path(tn)).read_text()
+        pkg = TYPE_RE.match(tn).group(1)
+        deps = {t if "/" in t else f"{pkg}/{t}" for t in FIELD_RE.findall(_strip_comments(text))
+                if t not in PRIMITIVES and not t.isupper()}
+        deps = {d for d in deps if TYPE_RE.match(d)}
+        out = text
+        for dep in sorted(deps):
+            if dep not in seen:
+                seen.add(dep)
+                out += "\n" + "=" * 80 + "\nMSG: " + dep + "\n" + rec(dep)
+        return out
+    return rec(type_name)
+
+
+def type_hash(type_name: str) -> str:
+    try:
+        return json.loads(Path(msg_path(type_name, ".json")).read_text())["type_hashes"][0]["hash_string"]
+    except (FileNotFoundError, KeyError, IndexError):
+        return ""
+
+
+def stamp_ns(data: bytes) -> int:
+    """Sim time [ns] of a CDR message whose first field is a Time (Header.stamp or Clock.clock)."""
+    sec, nsec = struct.unpack_from("<iI", data, 4)
+    return sec * 1_000_000_000 + nsec
+
+
+class BagWriter:
+    """MCAP writer of a run folder ``<dir>/<name>.mcap`` + ``metadata.yaml``."""
+
+    def __init__(self, directory: Path, name: str, chunk_size: int = 262144):
+        self.dir = Path(directory)
+        self.dir.mkdir(parents=True, exist_ok=True)
+        self.path = self.dir / f"{name}.mcap"
+        self._f = open(self.path, "wb")
+        self._w = Writer(self._f, chunk_size=chunk_size, compression=CompressionType.ZSTD)
+        self._w.start(profile=Profile.ROS2, library="rocket-twin recorder")
+        self._schemas = {}
+        self._channels = {}
+        self.counts = {}
+        self.first_ns = None
+        self.last_ns = 0
+        self._seq = 0
+        self.closed = False
+
+    def add_topic(self, topic: str, type_name: str, qos_yaml: str):
+        if type_name not in self._schemas:
+            self._schemas[type_name] = self._w.register_schema(
+                name=type_name, encoding=SchemaEncoding.ROS2, data=full_text(type_name).encode())
+        self._channels[topic] = self._w.register_channel(
+            topic=topic, message_encoding=MessageEncoding.CDR, schema_id=self._schemas[type_name],
+            metadata={"offered_qos_profiles": qos_yaml, "topic_type_hash": type_hash(type_name)})
+        self.counts[topic] = 0
+        self._types = getattr(self, "_types", {})
+        self._types[topic] = (type_name, qos_yaml)
+
+    def write(self, topic: str, data: bytes, log_ns: int | None = None):
+        t = stamp_ns(data) if log_ns is None else log_ns
+        self._w.add_message(self._channels[topic], log_time=t, publish_time=t, data=data, sequence=self._seq)
+        self._seq += 1
+        if self._seq % 200 == 0:
+            self._f.flush()      # completed chunks reach the disk: a killed recorder loses little
+        self.counts[topic] += 1
+        self.first_ns = t if self.first_ns is None else min(self.first_ns, t)
+        self.last_ns = max(self.last_ns, t)
+
+    def metadata(self) -> dict:
+        start = self.first_ns or 0
+        return {"rosbag2_bagfile_information": {
+            "version": 9, "storage_identifier": "mcap", "relative_file_paths": [self.path.name],
+            "duration": {"nanoseconds": self.last_ns - start},
+            "starting_time": {"nanoseconds_since_epoch": start},
+            "message_count": sum(self.counts.values()),
+            "topics_with_message_count": [
+                {"topic_metadata": {"name": t, "type": self._types[t][0], "serialization_format": "cdr",
+                                    "offered_qos_profiles": self._types[t][1],
+                                    "type_description_hash": type_hash(self._types[t][0])},
+                 "message_count": n} for t, n in self.counts.items()],
+            "compression_format": "", "compression_mode": "",
+            "files": [{"path": self.path.name, "starting_time": {"nanoseconds_since_epoch": start},
+                       "duration": {"nanoseconds": self.last_ns - start}, "message_count": sum(self.counts.values())}],
+            "custom_data": {}, "ros_distro": "jazzy"}}
+
+    def close(self):
+        if self.closed:
+            return
+        self.closed = True
+        meta = self.metadata()
+        self._w.add_metadata("rosbag2", {"serialized_metadata": yaml.safe_dump(meta, sort_keys=False)})
+        self._w.finish()
+        self._f.flush()
+        self._f.close()
+        (self.dir / "metadata.yaml").write_text(yaml.safe_dump(meta, sort_keys=False))
+
+
+def recover(path: Path) -> int:
+    """Rewrite a truncated MCAP file (writer killed) into a valid one; returns messages kept.
+
+    Every complete record up to the damage is kept; the incomplete tail is dropped.
+    """
+    from mcap.records import Channel, Message, Schema
+    from mcap.stream_reader import StreamReader
+
+    path = Path(path)
+    raw = path.read_bytes()
+    schemas, channels, messages = {}, {}, []
+    try:
+        for rec in StreamReader(__import__("io").BytesIO(raw), skip_magic=False).records:
+            if isinstance(rec, Schema):
+                schemas[rec.id] = rec
+            elif isinstance(rec, Channel):
+                channels[rec.id] = rec
+            elif isinstance(rec, Message):
+                messages.append(rec)
+    except Exception:  # the truncated tail: keep what was complete
+        pass
+    tmp = path.with_suffix(".recovered")
+    with open(tmp, "wb") as f:
+        w = Writer(f, compression=CompressionType.ZSTD)
+        w.start(profile=Profile.ROS2, library="rocket-twin recover")
+        sid = {k: w.register_schema(s.name, s.encoding, s.data) for k, s in schemas.items()}
+        cid = {k: w.register_channel(c.topic, c.message_encoding, sid.get(c.schema_id, 0), c.metadata)
+               for k, c in channels.items()}
+        n = 0
+        for m in messages:
+            if m.channel_id in cid:
+                w.add_message(cid[m.channel_id], m.log_time, m.data, m.publish_time, m.sequence)
+                n += 1
+        w.finish()
+    tmp.replace(path)
+    return n
+
+
+def is_complete(path: Path) -> bool:
+    """True when the file ends with the MCAP footer magic."""
+    with open(path, "rb") as f:
+        f.seek(0, 2)
+        if f.tell() < 16:
+            return False
+        f.seek(-8, 2)
+        return f.read(8) == b"\x89MCAP0\r\n"

@@ -1,0 +1,114 @@
+"""recorder node: writes every topic of the schedule to MCAP, raw CDR, log time = sim time.
+
+It is a lockstep participant: it acknowledges each state it has written, so dynamics
+never runs more than one step ahead of it. On /lockstep/status FINISHED it drains
+until every per-step topic holds the final step, closes the file, and says
+``recorder:closed``; on ABORTED or SIGINT it closes what it has.
+"""
+from __future__ import annotations
+
+import importlib
+import sys
+import time
+from pathlib import Path
+
+from rclpy.node import Node
+from rcl_interfaces.msg import ParameterDescriptor
+from rocket_msgs.msg import RunStatus, StepAck
+
+from rocket_core.ros import conversions as cv
+from rocket_core.ros.participant import EXIT_OK, load_node_config, spin_node, steady_timer
+from rocket_core.ros.qos import profile, qos_yaml
+from rocket_core.schedule import TOPICS
+
+from .mcap_io import BagWriter, stamp_ns
+
+DRAIN_TIMEOUT_S = 5.0
+
+
+def msg_class(type_name: str):
+    pkg, _, name = type_name.split("/")
+    return getattr(importlib.import_module(f"{pkg}.msg"), name)
+
+
+class RecorderNode(Node):
+    def __init__(self):
+        super().__init__("recorder")
+        self.exit_code = None
+        self.cfg = load_node_config(self)
+        self.declare_parameter("run_dir", "", ParameterDescriptor(description="folder of this run's MCAP file"))
+        run_dir = self.get_parameter("run_dir").value or str(Path(self.cfg.recorder.output_dir) / self.cfg.mission.name)
+        self.bag = BagWriter(Path(run_dir), self.cfg.mission.name, self.cfg.recorder.chunk_size_bytes)
+        self.last_step = {}
+        for key, topic in TOPICS.items():
+            qos = profile(topic.qos)
+            self.bag.add_topic(topic.name, topic.type, "".join(qos_yaml(qos) for _ in topic.producers))
+            self.create_subscription(msg_class(topic.type), topic.name, self._make_cb(key, topic.name), qos, raw=True)
+        self.ack_pub = self.create_publisher(StepAck, TOPICS["recorder_ack"].name, profile("lockstep"))
+        self.ready_pub = self.create_publisher(StepAck, TOPICS["ready"].name, profile("latched"))
+        self.is_ready = False
+        self.final_step = None
+        self.final_since = None
+        steady_timer(self, 0.05, self._tick)
+
+    def _make_cb(self, key, name):
+        def cb(data):
+            if self.bag.closed:
+                return
+            self.bag.write(name, data)
+            if key == "state":
+                self.ack_pub.publish(cv.ack(self._state_step(data), stamp_ns(data) * 1e-9, "recorder"))
+            elif key == "status":
+                self._on_status(data)
+        return cb
+
+    @staticmethod
+    def _state_step(data: bytes) -> int:
+        # RocketState: header (stamp 8 bytes, frame_id string) then uint64 step (8-aligned)
+        n = int.from_bytes(data[12:16], "little")      # frame_id length incl. NUL
+        off = 16 + n - 4                               # payload offset (after the 4-byte encapsulation)
+        off = (off + 7) // 8 * 8
+        return int.from_bytes(data[4 + off:12 + off], "little")
+
+    def _on_status(self, data):
+        from rclpy.serialization import deserialize_message
+        msg = deserialize_message(data, RunStatus)
+        if msg.status in (RunStatus.FINISHED, RunStatus.ABORTED):
+            self.final_step = msg.final_step if msg.status == RunStatus.FINISHED else None
+            self.final_since = time.monotonic()
+
+    def _drained(self):
+        n = self.final_step + 1
+        per_step = [t.name for t in TOPICS.values() if t.per_step]
+        return all(self.bag.counts[name] >= n for name in per_step)
+
+    def _tick(self):
+        if not self.is_ready:
+            if self.ready_pub.get_subscription_count() >= 1 and self.ack_pub.get_subscription_count() >= 1:
+                self.ready_pub.publish(cv.ack(StepAck.READY, 0.0, "recorder"))
+                self.is_ready = True
+            return
+        if self.final_since is None:
+            return
+        waited = time.monotonic() - self.final_since
+        if (self.final_step is not None and self._drained()) or waited > (DRAIN_TIMEOUT_S if self.final_step
+                                                                           is not None else 0.5):
+            self.close()
+            self.ack_pub.publish(cv.ack(self.final_step or 0, 0.0, "recorder:closed"))
+            self.exit_code = EXIT_OK
+
+    def close(self):
+        if not self.bag.closed:
+            self.bag.close()
+            self.get_logger().info(f"wrote {sum(self.bag.counts.values())} messages to {self.bag.path}")
+
+    def on_shutdown(self):
+        self.close()
+
+
+def main():
+    sys.exit(spin_node(RecorderNode))
+
+
+if __name__ == "__main__":
+    main()

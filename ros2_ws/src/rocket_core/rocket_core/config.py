@@ -1,0 +1,426 @@
+"""Mission and vehicle configuration: one YAML file, validated before any node starts.
+
+Every user-facing quantity carries its unit in its name (``rail_length_m``,
+``launch_elevation_deg``). Loading a file either returns a frozen
+:class:`MissionConfig` or raises :class:`ConfigError` whose message names each
+wrong field, the value found and what is accepted.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import List, Literal, Optional
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+
+class ConfigError(ValueError):
+    """A mission file that cannot be flown, with one line per problem."""
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+Positive = Field(gt=0)
+
+
+class MissionCfg(_Strict):
+    name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$", description="run name, also the runs/<name>/ folder")
+    seed: int = Field(ge=0, le=2**63 - 1)
+    exchange_step_s: float = Field(gt=0, le=0.1, description="lockstep exchange step")
+    integration_substeps: int = Field(ge=1, le=100, description="RK4 sub-steps per exchange step")
+    max_time_s: float = Field(gt=0, le=1.0e5)
+    co_simulation: Literal["coefficient_hold", "load_hold"] = "coefficient_hold"
+    participant_timeout_s: float = Field(default=5.0, gt=0.1, le=60.0)
+
+
+class LaunchCfg(_Strict):
+    latitude_deg: float = Field(ge=-90, le=90)
+    longitude_deg: float = Field(ge=-180, le=180)
+    altitude_m: float = Field(ge=-500, le=9000, description="launch-site height above the WGS-84 ellipsoid")
+    elevation_deg: float = Field(gt=0, le=90, description="rail elevation above the horizon")
+    azimuth_deg: float = Field(ge=0, lt=360, description="rail azimuth, clockwise from north")
+    rail_length_m: float = Field(ge=0, le=100, description="travel of the vehicle along the rail")
+
+
+class EarthCfg(_Strict):
+    model: Literal["wgs84", "spherical"] = "wgs84"
+    rotation: bool = True
+
+
+class WindCfg(_Strict):
+    """Mean wind. Directions are meteorological: where the wind comes FROM, clockwise from north."""
+
+    model: Literal["none", "constant", "table"] = "none"
+    speed_mps: float = Field(default=0.0, ge=0, le=150)
+    from_direction_deg: float = Field(default=0.0, ge=0, lt=360)
+    altitude_m: List[float] = Field(default_factory=list, description="table: height above the site")
+    speed_table_mps: List[float] = Field(default_factory=list)
+    from_direction_table_deg: List[float] = Field(default_factory=list)
+
+    @model_validator(mode="after")
+    def _table(self):
+        if self.model == "table":
+            n = len(self.altitude_m)
+            if n < 2:
+                raise ValueError("wind table needs at least 2 rows in altitude_m")
+            if len(self.speed_table_mps) != n or len(self.from_direction_table_deg) != n:
+                raise ValueError(
+                    f"wind table columns differ in length: altitude_m {n}, speed_table_mps "
+                    f"{len(self.speed_table_mps)}, from_direction_table_deg {len(self.from_direction_table_deg)}")
+            if any(b <= a for a, b in zip(self.altitude_m, self.altitude_m[1:])):
+                raise ValueError("wind table altitude_m must increase strictly")
+            if any(not (0 <= s <= 150) for s in self.speed_table_mps):
+                raise ValueError("wind table speed_table_mps values must lie in [0, 150] m/s")
+            if any(not (0 <= d < 360) for d in self.from_direction_table_deg):
+                raise ValueError("wind table from_direction_table_deg values must lie in [0, 360) deg")
+        return self
+
+
+class EnvironmentCfg(_Strict):
+    atmosphere: Literal["us76"] = "us76"
+    wind: WindCfg = WindCfg()
+
+
+class MaterialCfg(_Strict):
+    density_kgpm3: float = Field(gt=10, le=25000)
+    youngs_modulus_pa: float = Field(gt=1e6, le=1e12)
+    poisson_ratio: float = Field(ge=0, lt=0.5)
+
+
+class NoseCfg(_Strict):
+    length_m: float = Field(gt=0, le=20)
+    shape: Literal["von_karman", "tangent_ogive", "conical"] = "von_karman"
+    material: str
+
+
+class BodyCfg(_Strict):
+    diameter_m: float = Field(gt=0.01, le=5)
+    length_m: float = Field(gt=0, le=50)
+    wall_thickness_m: float = Field(gt=0, le=0.1)
+    material: str
+
+
+class BoattailCfg(_Strict):
+    length_m: float = Field(ge=0, le=5)
+    aft_diameter_m: float = Field(gt=0, le=5)
+    material: str
+
+
+class FinsCfg(_Strict):
+    count: int = Field(ge=2, le=8)
+    root_chord_m: float = Field(gt=0, le=5)
+    tip_chord_m: float = Field(ge=0, le=5)
+    span_m: float = Field(gt=0, le=5, description="exposed semi-span, root to tip")
+    sweep_length_m: float = Field(ge=-5, le=5, description="axial offset of the tip leading edge from the root leading edge")
+    thickness_m: float = Field(gt=0, le=0.2)
+    root_leading_edge_from_nose_m: float = Field(ge=0, le=50)
+    cant_deg: float = Field(default=0.0, ge=-10, le=10)
+    leading_edge: Literal["rounded", "square", "airfoil"] = "rounded"
+    material: str
+
+
+class RailButtonsCfg(_Strict):
+    """Rail buttons (or lugs): drag as OpenRocket's launch-lug term."""
+
+    count: int = Field(default=2, ge=0, le=8)
+    diameter_m: float = Field(default=0.0159, gt=0, le=0.2)
+    height_m: float = Field(default=0.0122, gt=0, le=0.2)
+
+
+class ComponentCfg(_Strict):
+    """An internal non-structural mass, modelled as a solid cylinder on the axis."""
+
+    name: str
+    mass_kg: float = Field(gt=0, le=1e4)
+    length_m: float = Field(gt=0, le=50)
+    radius_m: float = Field(gt=0, le=5)
+    position_from_nose_m: float = Field(ge=0, le=50, description="centroid")
+    inertia_kgm2: Optional[List[float]] = Field(default=None, description="[Ixx, Iyy, Izz] about the own centroid; default: solid cylinder")
+
+    @model_validator(mode="after")
+    def _physical_inertia(self):
+        if self.inertia_kgm2 is None:
+            return self
+        if len(self.inertia_kgm2) != 3:
+            raise ValueError(f"inertia_kgm2 must have 3 values [Ixx, Iyy, Izz], got {len(self.inertia_kgm2)}")
+        ixx, iyy, izz = self.inertia_kgm2
+        m, r, half = self.mass_kg, self.radius_m, 0.5 * self.length_m
+        # Largest possible values for any mass distribution inside the cylinder:
+        # all mass on the rim (axial) or on the rim of the end faces (transverse).
+        ax_max = m * r * r
+        tr_max = m * (r * r + half * half)
+        if any(v < 0 for v in (ixx, iyy, izz)):
+            raise ValueError(f"inertia_kgm2 = {self.inertia_kgm2}: moments of inertia must be >= 0")
+        if ixx > ax_max * (1 + 1e-9):
+            raise ValueError(
+                f"inertia_kgm2[0] (Ixx) = {ixx:g} kg m^2 is impossible for {m:g} kg inside a cylinder of "
+                f"radius {r:g} m: accepted 0 <= Ixx <= m r^2 = {ax_max:.4g} kg m^2")
+        for label, v in (("[1] (Iyy)", iyy), ("[2] (Izz)", izz)):
+            if v > tr_max * (1 + 1e-9):
+                solid = m * (3 * r * r + self.length_m ** 2) / 12
+                raise ValueError(
+                    f"inertia_kgm2{label} = {v:g} kg m^2 is impossible for {m:g} kg inside a cylinder of "
+                    f"length {self.length_m:g} m and radius {r:g} m: accepted 0 <= I <= m (r^2 + L^2/4) = "
+                    f"{tr_max:.4g} kg m^2 (a solid cylinder gives {solid:.4g})")
+        if ixx > iyy + izz + 1e-12 or iyy > ixx + izz + 1e-12 or izz > ixx + iyy + 1e-12:
+            raise ValueError(f"inertia_kgm2 = {self.inertia_kgm2} violates the triangle inequality of principal moments")
+        return self
+
+
+class MotorCfg(_Strict):
+    eng_file: str = Field(description="RASP .eng thrust curve, relative to the config file")
+    rse_file: Optional[str] = Field(default=None, description="RockSim .rse with the propellant-mass column")
+    position_from_nose_m: float = Field(ge=0, le=50, description="motor centroid (Table 8)")
+    grain_outer_radius_m: float = Field(gt=0, le=1)
+    grain_initial_inner_radius_m: float = Field(ge=0, le=1)
+    grain_length_m: float = Field(gt=0, le=20)
+    case_radius_m: float = Field(gt=0, le=1)
+    thrust_misalignment_pitch_deg: float = Field(default=0.0, ge=-5, le=5)
+    thrust_misalignment_yaw_deg: float = Field(default=0.0, ge=-5, le=5)
+
+    @model_validator(mode="after")
+    def _grain(self):
+        if self.grain_initial_inner_radius_m >= self.grain_outer_radius_m:
+            raise ValueError(
+                f"grain_initial_inner_radius_m = {self.grain_initial_inner_radius_m} must be smaller than "
+                f"grain_outer_radius_m = {self.grain_outer_radius_m}")
+        return self
+
+
+class VehicleCfg(_Strict):
+    name: str
+    materials: dict[str, MaterialCfg]
+    nose: NoseCfg
+    body: BodyCfg
+    boattail: BoattailCfg
+    fins: FinsCfg
+    rail_buttons: RailButtonsCfg = RailButtonsCfg()
+    components: List[ComponentCfg]
+    motor: MotorCfg
+
+    @model_validator(mode="after")
+    def _consistency(self):
+        for part in ("nose", "body", "boattail", "fins"):
+            mat = getattr(self, part).material
+            if mat not in self.materials:
+                raise ValueError(f"{part}.material = {mat!r} is not in materials (accepted: {sorted(self.materials)})")
+        inner_r = 0.5 * self.body.diameter_m - self.body.wall_thickness_m
+        if inner_r <= 0:
+            raise ValueError(f"body.wall_thickness_m = {self.body.wall_thickness_m} leaves no inner radius "
+                             f"for diameter {self.body.diameter_m} m")
+        length = self.nose.length_m + self.body.length_m + self.boattail.length_m
+        for i, c in enumerate(self.components):
+            if c.radius_m > inner_r + 1e-9:
+                raise ValueError(
+                    f"components[{i}] ({c.name}).radius_m = {c.radius_m} m does not fit inside the body tube: "
+                    f"accepted 0 < radius_m <= {inner_r:.5f} m (inner radius)")
+            if not (0 <= c.position_from_nose_m <= length):
+                raise ValueError(
+                    f"components[{i}] ({c.name}).position_from_nose_m = {c.position_from_nose_m} m lies outside "
+                    f"the vehicle: accepted 0 to {length:.4f} m")
+        f = self.fins
+        if f.root_leading_edge_from_nose_m + f.root_chord_m > length + 1e-9:
+            raise ValueError(
+                f"fins.root_leading_edge_from_nose_m + root_chord_m = {f.root_leading_edge_from_nose_m + f.root_chord_m:.4f} m "
+                f"runs past the aft end at {length:.4f} m")
+        if self.boattail.aft_diameter_m > self.body.diameter_m:
+            raise ValueError(f"boattail.aft_diameter_m = {self.boattail.aft_diameter_m} m exceeds body.diameter_m = "
+                             f"{self.body.diameter_m} m (a boattail narrows)")
+        return self
+
+    @property
+    def length_m(self) -> float:
+        return self.nose.length_m + self.body.length_m + self.boattail.length_m
+
+
+class AeroCfg(_Strict):
+    database: str = Field(default="generated", description="'generated' or a database file relative to the config")
+    surface_roughness_m: float = Field(default=20e-6, ge=0, le=1e-3)
+    mach_points: List[float]
+    alpha_points_deg: List[float]
+    mass_points: int = Field(default=16, ge=2, le=64)
+
+    @field_validator("mach_points", "alpha_points_deg")
+    @classmethod
+    def _increasing(cls, v):
+        if len(v) < 2 or any(b <= a for a, b in zip(v, v[1:])):
+            raise ValueError("must hold at least 2 strictly increasing values")
+        return v
+
+    @model_validator(mode="after")
+    def _ranges(self):
+        if self.mach_points[0] < 0:
+            raise ValueError(f"mach_points must be >= 0, got {self.mach_points[0]}")
+        if self.alpha_points_deg[0] != 0.0:
+            raise ValueError("alpha_points_deg must start at 0 (negative incidence follows by symmetry)")
+        if self.alpha_points_deg[-1] > 20.0:
+            raise ValueError(f"alpha_points_deg must end at or below 20 deg, got {self.alpha_points_deg[-1]}")
+        return self
+
+
+class ParachuteCfg(_Strict):
+    type: Literal["disk_gap_band", "ringslot", "conical_ribbon", "flat_circular_ribbon", "hemisflo_ribbon", "solid_flat_circular"]
+    cd0: float = Field(gt=0, le=2.0, description="drag coefficient on the nominal area S0")
+    diameter_m: float = Field(gt=0, le=100, description="nominal diameter D0")
+    inflation_exponent: float = Field(ge=0, le=12, description="beta of eq. 30: 1 slotted, 6 solid canopies")
+    fill_index_n: float = Field(gt=0, le=50, description="n of eq. 31, t_f = n D0 / V0")
+    trigger: Literal["apogee", "altitude"]
+    deploy_altitude_m: float = Field(default=0.0, ge=0, le=1e5, description="height above the site, trigger 'altitude'")
+    deploy_delay_s: float = Field(default=0.0, ge=0, le=60)
+
+
+class RecoveryCfg(_Strict):
+    drogue: Optional[ParachuteCfg] = None
+    main: Optional[ParachuteCfg] = None
+
+
+class ImuCfg(_Strict):
+    frame_id: str = "imu_link"
+    accel_noise_density_mps2_per_rthz: float = Field(ge=0, le=1.0)
+    gyro_noise_density_radps_per_rthz: float = Field(ge=0, le=1.0)
+
+
+class GnssCfg(_Strict):
+    frame_id: str = "gnss_link"
+    rate_hz: float = Field(gt=0, le=100)
+    horizontal_sigma_m: float = Field(ge=0, le=1000)
+    vertical_sigma_m: float = Field(ge=0, le=1000)
+
+
+class SensorsCfg(_Strict):
+    imu: ImuCfg
+    gnss: GnssCfg
+
+    @model_validator(mode="after")
+    def _ok(self):
+        return self
+
+
+class RecorderCfg(_Strict):
+    output_dir: str = "runs"
+    chunk_size_bytes: int = Field(default=262144, ge=4096, le=64 * 2**20)
+
+
+class MissionConfig(_Strict):
+    mission: MissionCfg
+    launch: LaunchCfg
+    earth: EarthCfg = EarthCfg()
+    environment: EnvironmentCfg = EnvironmentCfg()
+    vehicle: VehicleCfg
+    aero: AeroCfg
+    recovery: RecoveryCfg = RecoveryCfg()
+    sensors: SensorsCfg
+    recorder: RecorderCfg = RecorderCfg()
+    base_dir: str = Field(default=".", description="folder that relative file names are resolved against (set by the loader)")
+
+    @model_validator(mode="after")
+    def _steps(self):
+        gnss_period = 1.0 / self.sensors.gnss.rate_hz
+        ratio = gnss_period / self.mission.exchange_step_s
+        if abs(ratio - round(ratio)) > 1e-6 or round(ratio) < 1:
+            raise ValueError(
+                f"sensors.gnss.rate_hz = {self.sensors.gnss.rate_hz}: its period must be a whole multiple of "
+                f"mission.exchange_step_s = {self.mission.exchange_step_s} s")
+        return self
+
+    def resolve(self, relative: str) -> Path:
+        """Resolve a file name from the config against the config file's folder."""
+        p = Path(relative)
+        return p if p.is_absolute() else Path(self.base_dir) / p
+
+
+def _fmt_loc(loc) -> str:
+    out = ""
+    for part in loc:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        else:
+            out += ("." if out else "") + str(part)
+    return out
+
+
+def format_validation_error(err: ValidationError, source: str) -> str:
+    """Turn a pydantic error into one line per problem: field, value, what is accepted."""
+    lines = [f"invalid mission config {source}:"]
+    for e in err.errors():
+        loc = _fmt_loc(e["loc"])
+        msg = e["msg"]
+        if msg.startswith("Value error, "):
+            msg = msg[len("Value error, "):]
+        if e["type"] == "missing":
+            lines.append(f"  {loc}: required field is missing")
+        elif e["type"] == "extra_forbidden":
+            lines.append(f"  {loc}: unknown field (value {e.get('input')!r}); check the spelling")
+        elif e["type"] == "value_error":
+            # our own checks name the field, the value and what is accepted themselves
+            lines.append(f"  {loc + ': ' if loc else ''}{msg}")
+        else:
+            value = e.get("input")
+            text = repr(value)
+            if len(text) > 80:
+                text = text[:77] + "..."
+            lines.append(f"  {loc or '(top level)'} = {text}: {msg}")
+    return "\n".join(lines)
+
+
+def config_from_dict(data: dict, source: str = "<dict>", base_dir: str = ".") -> MissionConfig:
+    """Validate a mapping as a mission config; raise :class:`ConfigError` on any problem."""
+    if not isinstance(data, dict):
+        raise ConfigError(f"invalid mission config {source}: the top level must be a mapping, got {type(data).__name__}")
+    data = dict(data)
+    data.setdefault("base_dir", base_dir)
+    try:
+        cfg = MissionConfig.model_validate(data)
+    except ValidationError as err:
+        raise ConfigError(format_validation_error(err, source)) from None
+    problems = _check_files(cfg)
+    if problems:
+        raise ConfigError(f"invalid mission config {source}:\n" + "\n".join("  " + p for p in problems))
+    return cfg
+
+
+def _check_files(cfg: MissionConfig) -> list[str]:
+    out = []
+    m = cfg.vehicle.motor
+    for field, name in (("vehicle.motor.eng_file", m.eng_file), ("vehicle.motor.rse_file", m.rse_file)):
+        if name is not None and not cfg.resolve(name).is_file():
+            out.append(f"{field} = {name!r}: file not found (looked in {cfg.resolve(name)})")
+    if cfg.aero.database != "generated" and not cfg.resolve(cfg.aero.database).is_file():
+        out.append(f"aero.database = {cfg.aero.database!r}: file not found; accepted: 'generated' or an existing file")
+    return out
+
+
+def load_config(path: str | Path) -> MissionConfig:
+    """Read and validate a mission YAML file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The YAML file. Relative file names inside it are resolved against its folder.
+
+    Returns
+    -------
+    MissionConfig
+        The frozen, validated configuration.
+
+    Raises
+    ------
+    ConfigError
+        With one line per problem (field, value, accepted range).
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"mission config {path}: file not found")
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"mission config {path}: not valid YAML: {exc}") from None
+    return config_from_dict(data, source=str(path), base_dir=str(path.resolve().parent))
+
+
+def deg(x: float) -> float:
+    """Degrees to radians."""
+    return x * math.pi / 180.0

@@ -1,0 +1,119 @@
+"""Vehicle outline: the radius r(x) of the body of revolution and the fin planform.
+
+Shared by the mass model (rocket_dynamics) and the aerodynamic generator (rocket_aero)
+so both see the same shape. x is measured from the nose tip, aft positive [m].
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+
+def nose_radius(shape: str, x, length: float, radius: float):
+    """Radius [m] of a nose of the given shape at axial stations x in [0, length]."""
+    x = np.clip(np.asarray(x, dtype=float), 0.0, length)
+    if shape == "von_karman":          # Haack series, C = 0
+        theta = np.arccos(1.0 - 2.0 * x / length)
+        return radius / math.sqrt(math.pi) * np.sqrt(np.maximum(theta - 0.5 * np.sin(2.0 * theta), 0.0))
+    if shape == "tangent_ogive":
+        rho = (radius * radius + length * length) / (2.0 * radius)
+        return np.sqrt(np.maximum(rho * rho - (length - x) ** 2, 0.0)) + radius - rho
+    if shape == "conical":
+        return radius * x / length
+    raise ValueError(f"unknown nose shape {shape!r}; accepted: von_karman, tangent_ogive, conical")
+
+
+@dataclass(frozen=True)
+class Outline:
+    """Axisymmetric outline: nose, cylinder, boattail."""
+
+    nose_shape: str
+    nose_length: float
+    body_length: float
+    boattail_length: float
+    radius: float
+    aft_radius: float
+
+    @classmethod
+    def from_vehicle(cls, v) -> "Outline":
+        return cls(v.nose.shape, v.nose.length_m, v.body.length_m, v.boattail.length_m,
+                   0.5 * v.body.diameter_m, 0.5 * v.boattail.aft_diameter_m)
+
+    @property
+    def length(self) -> float:
+        return self.nose_length + self.body_length + self.boattail_length
+
+    def r(self, x):
+        """Outer radius at stations x [m]."""
+        x = np.asarray(x, dtype=float)
+        out = np.where(x < self.nose_length, nose_radius(self.nose_shape, x, self.nose_length, self.radius), self.radius)
+        xb = self.nose_length + self.body_length
+        if self.boattail_length > 0:
+            frac = np.clip((x - xb) / self.boattail_length, 0.0, 1.0)
+            out = np.where(x > xb, self.radius + (self.aft_radius - self.radius) * frac, out)
+        return out
+
+    def segment(self, part: str, n: int = 2001):
+        """Stations and radii of one part ('nose', 'body', 'boattail')."""
+        a = {"nose": 0.0, "body": self.nose_length, "boattail": self.nose_length + self.body_length}[part]
+        ln = {"nose": self.nose_length, "body": self.body_length, "boattail": self.boattail_length}[part]
+        x = np.linspace(a, a + ln, n)
+        return x, self.r(x)
+
+
+@dataclass(frozen=True)
+class FinPlanform:
+    """Trapezoidal fin: root chord at the body surface, span outward, tip LE offset aft by sweep."""
+
+    count: int
+    root_chord: float
+    tip_chord: float
+    span: float
+    sweep_length: float
+    thickness: float
+    root_le_x: float
+    body_radius: float
+
+    @classmethod
+    def from_vehicle(cls, v) -> "FinPlanform":
+        f = v.fins
+        return cls(f.count, f.root_chord_m, f.tip_chord_m, f.span_m, f.sweep_length_m, f.thickness_m,
+                   f.root_leading_edge_from_nose_m, 0.5 * v.body.diameter_m)
+
+    @property
+    def area(self) -> float:
+        """Exposed planform area of one fin [m^2]."""
+        return 0.5 * (self.root_chord + self.tip_chord) * self.span
+
+    @property
+    def mac(self) -> float:
+        """Mean aerodynamic chord [m]."""
+        cr, ct = self.root_chord, self.tip_chord
+        return 2.0 / 3.0 * (cr * cr + cr * ct + ct * ct) / (cr + ct)
+
+    @property
+    def mac_le_x(self) -> float:
+        """Axial position of the MAC leading edge from the root LE [m] (Barrowman X_t/3 (Cr+2Ct)/(Cr+Ct))."""
+        cr, ct = self.root_chord, self.tip_chord
+        return self.sweep_length / 3.0 * (cr + 2 * ct) / (cr + ct)
+
+    @property
+    def mac_span_y(self) -> float:
+        """Spanwise position of the MAC from the root [m]."""
+        cr, ct = self.root_chord, self.tip_chord
+        return self.span / 3.0 * (cr + 2 * ct) / (cr + ct)
+
+    @property
+    def midchord_sweep(self) -> float:
+        """Sweep angle of the mid-chord line [rad]."""
+        return math.atan2(self.sweep_length + 0.5 * self.tip_chord - 0.5 * self.root_chord, self.span)
+
+    def strips(self, n: int = 400):
+        """Spanwise strips: (y from the axis [m], chord [m], LE x [m], width [m])."""
+        eta = (np.arange(n) + 0.5) / n
+        y = self.body_radius + eta * self.span
+        c = self.root_chord + (self.tip_chord - self.root_chord) * eta
+        xle = self.root_le_x + self.sweep_length * eta
+        return y, c, xle, np.full(n, self.span / n)

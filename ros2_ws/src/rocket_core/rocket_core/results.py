@@ -1,0 +1,172 @@
+"""Flight results and the run summary, independent of how the flight was run.
+
+A :class:`FlightResult` is built either by the in-process runner directly or from a
+recorded MCAP file (``rocket_bringup.mcap_io``); :func:`summarize` reads only it.
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+
+@dataclass
+class FlightResult:
+    """Time series of one flight (one row per exchange step) and its events."""
+
+    t: np.ndarray
+    latitude_deg: np.ndarray
+    longitude_deg: np.ndarray
+    height_agl_m: np.ndarray
+    speed_mps: np.ndarray
+    mach: np.ndarray
+    dynamic_pressure_pa: np.ndarray
+    alpha_rad: np.ndarray
+    beta_rad: np.ndarray
+    mass_kg: np.ndarray
+    thrust_n: np.ndarray
+    events: list
+    final_state: tuple = ()
+    seed: int = 0
+    config_name: str = ""
+    mach_clamped_steps: int = 0
+    extra: dict = field(default_factory=dict)
+
+
+class RowRecorder:
+    """Collects one row per exchange step; ``result()`` makes the FlightResult."""
+
+    COLUMNS = ("t", "latitude_deg", "longitude_deg", "height_agl_m", "speed_mps", "mach",
+               "dynamic_pressure_pa", "alpha_rad", "beta_rad", "mass_kg", "thrust_n")
+
+    def __init__(self):
+        self.rows = {c: [] for c in self.COLUMNS}
+        self.events = []
+        self.mach_clamped = 0
+
+    def add(self, state, aero):
+        r = self.rows
+        r["t"].append(state.t)
+        r["latitude_deg"].append(state.latitude_deg)
+        r["longitude_deg"].append(state.longitude_deg)
+        r["height_agl_m"].append(state.height_agl_m)
+        r["speed_mps"].append(math.sqrt(sum(v * v for v in state.velocity_ned)))
+        r["mach"].append(aero.coefficients.mach)
+        r["dynamic_pressure_pa"].append(aero.dynamic_pressure)
+        r["alpha_rad"].append(aero.coefficients.alpha)
+        r["beta_rad"].append(aero.coefficients.beta)
+        r["mass_kg"].append(state.mass)
+        r["thrust_n"].append(state.thrust)
+        if aero.coefficients.mach_clamped:
+            self.mach_clamped += 1
+
+    def result(self, **kw) -> FlightResult:
+        arrays = {c: np.asarray(v, dtype=float) for c, v in self.rows.items()}
+        evs = sorted(self.events, key=lambda e: (e.t, e.name))
+        return FlightResult(events=evs, mach_clamped_steps=self.mach_clamped, **arrays, **kw)
+
+
+@dataclass
+class Summary:
+    apogee_m: float
+    apogee_time_s: float
+    max_speed_mps: float
+    max_mach: float
+    max_dynamic_pressure_pa: float
+    max_alpha_deg: float
+    max_beta_deg: float
+    max_alpha_ascent_deg: float
+    max_beta_ascent_deg: float
+    burnout_time_s: float
+    rail_exit_time_s: float
+    rail_exit_speed_mps: float
+    drogue_deploy_time_s: float
+    main_deploy_time_s: float
+    touchdown_time_s: float
+    touchdown_latitude_deg: float
+    touchdown_longitude_deg: float
+    flight_time_s: float
+    steps: int
+    mach_clamped_steps: int
+
+    def to_json(self) -> str:
+        return json.dumps({k: (None if isinstance(v, float) and math.isnan(v) else v)
+                           for k, v in asdict(self).items()}, indent=2)
+
+
+def _event(res, name, attr="t"):
+    for e in res.events:
+        if e.name == name:
+            return float(getattr(e, attr))
+    return math.nan
+
+
+def _nan_to(v, default):
+    return default if math.isnan(v) else v
+
+
+def summarize(res: FlightResult) -> Summary:
+    """Summary of a flight: apogee, maxima, event times and touchdown point."""
+    h = res.height_agl_m
+    i = int(np.argmax(h))
+    td = _event(res, "touchdown")
+    lat_td = lon_td = math.nan
+    if not math.isnan(td) and len(res.t) >= 2:
+        lat_td = float(np.interp(td, res.t[-2:], res.latitude_deg[-2:]))
+        lon_td = float(np.interp(td, res.t[-2:], res.longitude_deg[-2:]))
+    flying = res.t <= (td if not math.isnan(td) else res.t[-1])
+    t_apo = float(res.t[i])
+    ascent = (res.t <= t_apo) & (res.t >= _nan_to(_event(res, "rail_exit"), 0.0))
+    return Summary(
+        apogee_m=float(h[i]), apogee_time_s=float(res.t[i]),
+        max_speed_mps=float(np.max(res.speed_mps)), max_mach=float(np.max(res.mach)),
+        max_dynamic_pressure_pa=float(np.max(res.dynamic_pressure_pa)),
+        max_alpha_deg=float(np.degrees(np.max(np.abs(res.alpha_rad[flying])))),
+        max_beta_deg=float(np.degrees(np.max(np.abs(res.beta_rad[flying])))),
+        max_alpha_ascent_deg=float(np.degrees(np.max(np.abs(res.alpha_rad[ascent])))),
+        max_beta_ascent_deg=float(np.degrees(np.max(np.abs(res.beta_rad[ascent])))),
+        burnout_time_s=_event(res, "burnout"), rail_exit_time_s=_event(res, "rail_exit"),
+        rail_exit_speed_mps=_event(res, "rail_exit", "value"),
+        drogue_deploy_time_s=_event(res, "drogue_deploy"), main_deploy_time_s=_event(res, "main_deploy"),
+        touchdown_time_s=td, touchdown_latitude_deg=lat_td, touchdown_longitude_deg=lon_td,
+        flight_time_s=float(res.t[-1]), steps=len(res.t), mach_clamped_steps=int(res.mach_clamped_steps))
+
+
+_LABELS = (
+    ("apogee_m", "Apogee above site", "m", "{:.1f}"),
+    ("apogee_time_s", "Time to apogee", "s", "{:.2f}"),
+    ("max_speed_mps", "Max speed", "m/s", "{:.1f}"),
+    ("max_mach", "Max Mach", "-", "{:.3f}"),
+    ("max_dynamic_pressure_pa", "Max dynamic pressure", "kPa", "{:.1f}"),
+    ("max_alpha_ascent_deg", "Max angle of attack, ascent", "deg", "{:.3f}"),
+    ("max_beta_ascent_deg", "Max sideslip, ascent", "deg", "{:.3f}"),
+    ("max_alpha_deg", "Max angle of attack, whole flight", "deg", "{:.3f}"),
+    ("max_beta_deg", "Max sideslip, whole flight", "deg", "{:.3f}"),
+    ("rail_exit_time_s", "Rail exit", "s", "{:.3f}"),
+    ("rail_exit_speed_mps", "Rail exit speed", "m/s", "{:.1f}"),
+    ("burnout_time_s", "Burnout", "s", "{:.3f}"),
+    ("drogue_deploy_time_s", "Drogue deployment", "s", "{:.2f}"),
+    ("main_deploy_time_s", "Main deployment", "s", "{:.2f}"),
+    ("touchdown_time_s", "Touchdown", "s", "{:.2f}"),
+    ("touchdown_latitude_deg", "Touchdown latitude", "deg", "{:.6f}"),
+    ("touchdown_longitude_deg", "Touchdown longitude", "deg", "{:.6f}"),
+    ("steps", "Lockstep steps", "-", "{:d}"),
+    ("mach_clamped_steps", "Steps with Mach clamped", "-", "{:d}"),
+)
+
+
+def format_summary(s: Summary, title: str = "") -> str:
+    """The summary as an aligned text table."""
+    rows = []
+    for key, label, unit, fmt in _LABELS:
+        v = getattr(s, key)
+        if key == "max_dynamic_pressure_pa":
+            v = v / 1000.0
+        text = "-" if isinstance(v, float) and math.isnan(v) else fmt.format(v)
+        rows.append((label, text, unit))
+    w0 = max(len(r[0]) for r in rows)
+    w1 = max(len(r[1]) for r in rows)
+    head = [title, "-" * (w0 + w1 + 8)] if title else []
+    return "\n".join(head + [f"{a:<{w0}}  {b:>{w1}}  {c}" for a, b, c in rows])

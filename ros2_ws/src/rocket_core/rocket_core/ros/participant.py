@@ -1,0 +1,170 @@
+"""The lockstep participant: the shared node shell of environment, aero, recovery and sensor.
+
+A participant subscribes to its inputs, buffers them by step, and when every input of
+step k has arrived calls the model step and publishes its outputs stamped t_k. It
+announces itself on /lockstep/ready (latched) once every one of its publishers is
+matched by all the subscribers the schedule names, so the run starts only when no
+message can be lost. It stops when /lockstep/status says the run ended, and on its own
+with an error naming the silent node and topic when no input arrives for
+``participant_timeout_s`` of wall-clock time.
+"""
+from __future__ import annotations
+
+import os
+import sys
+import time
+
+import rclpy
+from rclpy.clock import Clock, ClockType
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rcl_interfaces.msg import ParameterDescriptor
+from rocket_msgs.msg import RunStatus, StepAck
+
+from rocket_core.config import ConfigError, load_config
+from rocket_core.schedule import TOPICS, producer_of, subscribers_of
+
+from . import conversions as cv
+from .qos import topic_profile
+
+EXIT_OK, EXIT_CONFIG, EXIT_TIMEOUT, EXIT_ERROR = 0, 2, 3, 1
+
+
+def load_node_config(node: Node):
+    """Declare the common parameters and load the mission config they name."""
+    node.declare_parameter("config_file", "", ParameterDescriptor(description="mission YAML file"))
+    path = node.get_parameter("config_file").value
+    return load_config(path)
+
+
+def wait_matched(pubs: dict, counts: dict) -> list:
+    """Topic keys whose publisher is matched by fewer subscribers than expected."""
+    return [k for k, p in pubs.items() if p.get_subscription_count() < counts[k]]
+
+
+def steady_timer(node: Node, period: float, cb):
+    return node.create_timer(period, cb, clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+
+class Participant(Node):
+    """Generic lockstep participant.
+
+    Parameters
+    ----------
+    participant : str
+        Name in the schedule (also the node name).
+    inputs : dict
+        Topic key -> message class; all must be present for a step.
+    outputs : dict
+        Topic key -> message class.
+    """
+
+    def __init__(self, participant: str, inputs: dict, outputs: dict):
+        super().__init__(participant)
+        self.participant = participant
+        self.exit_code = None
+        self.cfg = load_node_config(self)
+        self.dt = self.cfg.mission.exchange_step_s
+        self.timeout = self.cfg.mission.participant_timeout_s
+        self.pubs = {k: self.create_publisher(cls, TOPICS[k].name, topic_profile(k)) for k, cls in outputs.items()}
+        self.expected = {k: len(subscribers_of(k)) for k in outputs}
+        self.ready_pub = self.create_publisher(StepAck, TOPICS["ready"].name, topic_profile("ready"))
+        self.inputs = tuple(inputs)
+        self.buf = {}
+        self.subs = [self.create_subscription(cls, TOPICS[k].name, self._make_cb(k), topic_profile(k))
+                     for k, cls in inputs.items()]
+        self.create_subscription(RunStatus, TOPICS["status"].name, self._on_status, topic_profile("status"))
+        self.is_ready = False
+        self.last_input = time.monotonic()
+        self.started = False
+        self.timer = steady_timer(self, 0.1, self._tick)
+
+    # ------------------------------------------------------------------ protocol
+    def _make_cb(self, key):
+        def cb(msg):
+            self.last_input = time.monotonic()
+            self.started = True
+            entry = self.buf.setdefault(msg.step, {})
+            entry[key] = msg
+            if len(entry) == len(self.inputs):
+                del self.buf[msg.step]
+                try:
+                    self.on_step(msg.step, entry)
+                except Exception as exc:  # a model failure ends the run with its reason
+                    self.get_logger().fatal(f"{self.participant}: step {msg.step} failed: {exc!r}")
+                    self.exit_code = EXIT_ERROR
+        return cb
+
+    def _tick(self):
+        if not self.is_ready:
+            missing = wait_matched(self.pubs, self.expected)
+            if not missing and self.ready_pub.get_subscription_count() >= 1:
+                self.ready_pub.publish(cv.ack(StepAck.READY, 0.0, self.participant))
+                self.is_ready = True
+                self.last_input = time.monotonic()
+            return
+        silent = time.monotonic() - self.last_input
+        limit = self.timeout if self.started else max(self.timeout, 60.0)
+        if silent > limit:
+            waiting = [k for k in self.inputs]
+            text = ", ".join(f"{TOPICS[k].name} from {producer_of(k)}" for k in waiting)
+            self.get_logger().error(
+                f"{self.participant}: no input for {silent:.1f} s (timeout {limit:.1f} s); waiting for {text}; stopping")
+            self.exit_code = EXIT_TIMEOUT
+
+    def _on_status(self, msg):
+        if msg.status in (RunStatus.FINISHED, RunStatus.ABORTED):
+            self.exit_code = EXIT_OK
+
+    def publish(self, key, msg):
+        self.pubs[key].publish(msg)
+
+    def on_step(self, step: int, msgs: dict):  # pragma: no cover - overridden
+        raise NotImplementedError
+
+
+def spin_node(factory) -> int:
+    """Jazzy-style main(): init, build the node, spin with the EventsExecutor, shut down.
+
+    Returns the exit code: 0 on a clean end or SIGINT, 2 on a config error,
+    3 on a lockstep timeout, 1 on a model failure.
+    """
+    rclpy.init(args=sys.argv)
+    node = None
+    code = EXIT_OK
+    try:
+        node = factory()
+        try:
+            from rclpy.experimental import EventsExecutor
+            executor = EventsExecutor()
+        except ImportError:  # older rclpy
+            from rclpy.executors import SingleThreadedExecutor
+            executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        prof = None
+        if os.environ.get("ROCKET_TWIN_PROFILE_DIR"):
+            import cProfile
+            prof = cProfile.Profile()
+            prof.enable()
+        while rclpy.ok() and node.exit_code is None:
+            executor.spin_once(timeout_sec=0.1)
+        if prof is not None:
+            prof.disable()
+            prof.dump_stats(os.path.join(os.environ["ROCKET_TWIN_PROFILE_DIR"], f"{node.get_name()}.prof"))
+        code = node.exit_code if node.exit_code is not None else EXIT_OK
+    except ConfigError as exc:
+        print(str(exc), file=sys.stderr)
+        code = EXIT_CONFIG
+    except (KeyboardInterrupt, ExternalShutdownException):
+        code = EXIT_OK
+    finally:
+        if node is not None:
+            import resource
+            ru = resource.getrusage(resource.RUSAGE_SELF)
+            node.get_logger().info(f"cpu user {ru.ru_utime:.2f} s sys {ru.ru_stime:.2f} s")
+            shutdown = getattr(node, "on_shutdown", None)
+            if shutdown is not None:
+                shutdown()
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code

@@ -1,0 +1,94 @@
+"""The schedule: model order and wiring of one lockstep exchange step.
+
+This is the one module that states the data flow; the node graph mirrors it topic for
+topic and the in-process runner (rocket_bringup.inprocess) calls the models in this
+order. Per step k:
+
+    1. dynamics        -> /clock = t_k, /rocket/state (k), events
+    2. environment     (state k)                          -> /rocket/environment (k)
+    3. aero            (state k, environment k)           -> /rocket/aero_loads (k)
+    4. recovery        (state k, environment k)           -> /rocket/recovery_loads (k), events
+    5. virtual_sensor  (state k)                          -> /imu/data, /gnss/fix, /ground_truth/odom, ack (k)
+    6. recorder        every topic                        -> ack (k) once state k is in
+    7. dynamics        (aero k, recovery k, environment k) -> integrates to t_k+1
+
+Dynamics advances from k to k+1 only when environment k, aero k and recovery k have
+arrived and the sensor and recorder acknowledgements of step k-1 are in (a window of
+one step keeps them off the critical path but bounds their lag). QoS profiles are
+named here as plain data; rocket_core.ros.qos turns them into rclpy profiles.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+PARTICIPANTS = ("dynamics", "environment", "aero", "recovery", "virtual_sensor", "recorder")
+# executables: participant -> (package, executable)
+EXECUTABLES = {
+    "dynamics": ("rocket_dynamics", "dynamics_node"),
+    "environment": ("rocket_env", "environment_node"),
+    "aero": ("rocket_aero", "aero_node"),
+    "recovery": ("rocket_recovery", "recovery_node"),
+    "virtual_sensor": ("rocket_virtual_sensor", "sensor_node"),
+    "recorder": ("rocket_bringup", "recorder_node"),
+}
+
+
+@dataclass(frozen=True)
+class Topic:
+    name: str
+    type: str
+    producers: tuple
+    consumers: tuple
+    qos: str            # key of QOS
+    per_step: bool      # one message per lockstep step
+
+
+QOS = {
+    # reliability, durability, depth
+    "lockstep": ("reliable", "volatile", 100),
+    "sensor": ("reliable", "volatile", 100),   # reliable: the recorder must lose nothing; best-effort readers match
+    "clock": ("reliable", "volatile", 10),      # matches rclpy's best-effort /clock subscription
+    "latched": ("reliable", "transient_local", 32),
+}
+
+TOPICS = {
+    "clock": Topic("/clock", "rosgraph_msgs/msg/Clock", ("dynamics",), (), "clock", True),
+    "state": Topic("/rocket/state", "rocket_msgs/msg/RocketState", ("dynamics",),
+                   ("environment", "aero", "recovery", "virtual_sensor"), "lockstep", True),
+    "environment": Topic("/rocket/environment", "rocket_msgs/msg/Environment", ("environment",),
+                         ("dynamics", "aero", "recovery"), "lockstep", True),
+    "aero_loads": Topic("/rocket/aero_loads", "rocket_msgs/msg/AeroLoads", ("aero",), ("dynamics",),
+                        "lockstep", True),
+    "recovery_loads": Topic("/rocket/recovery_loads", "rocket_msgs/msg/RecoveryLoads", ("recovery",),
+                            ("dynamics",), "lockstep", True),
+    "imu": Topic("/imu/data", "sensor_msgs/msg/Imu", ("virtual_sensor",), (), "sensor", True),
+    "gnss": Topic("/gnss/fix", "sensor_msgs/msg/NavSatFix", ("virtual_sensor",), (), "sensor", False),
+    "ground_truth": Topic("/ground_truth/odom", "nav_msgs/msg/Odometry", ("virtual_sensor",), (), "sensor", True),
+    "sensor_ack": Topic("/lockstep/sensor_ack", "rocket_msgs/msg/StepAck", ("virtual_sensor",), ("dynamics",),
+                        "lockstep", True),
+    "recorder_ack": Topic("/lockstep/recorder_ack", "rocket_msgs/msg/StepAck", ("recorder",), ("dynamics",),
+                          "lockstep", True),
+    "events": Topic("/rocket/events", "rocket_msgs/msg/FlightEvent", ("dynamics", "recovery"), (), "latched", False),
+    "ready": Topic("/lockstep/ready", "rocket_msgs/msg/StepAck",
+                   ("environment", "aero", "recovery", "virtual_sensor", "recorder"), ("dynamics",), "latched", False),
+    "status": Topic("/lockstep/status", "rocket_msgs/msg/RunStatus", ("dynamics",),
+                    ("environment", "aero", "recovery", "virtual_sensor", "recorder"), "latched", False),
+}
+
+# what dynamics waits for before advancing from step k (topic key -> step offset)
+DYNAMICS_WAITS = {"environment": 0, "aero_loads": 0, "recovery_loads": 0, "sensor_ack": -1, "recorder_ack": -1}
+
+
+def recorded_topics():
+    """Every topic of the schedule: the recorder records them all."""
+    return tuple(TOPICS.values())
+
+
+def subscribers_of(key: str) -> tuple:
+    """Participants that subscribe to a topic (its consumers plus the recorder)."""
+    t = TOPICS[key]
+    return tuple(dict.fromkeys(t.consumers + ("recorder",)))
+
+
+def producer_of(key: str) -> str:
+    return TOPICS[key].producers[0]

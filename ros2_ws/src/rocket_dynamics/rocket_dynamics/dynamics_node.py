@@ -1,0 +1,171 @@
+"""dynamics node: owns sim time, publishes /clock and the state, advances in lockstep.
+
+Start-up: waits for /lockstep/ready from every participant (the recorder included) and
+for its own publishers to be matched, then publishes step 0. Step k -> k+1 happens
+only when the environment, aero and recovery messages stamped t_k and the sensor and
+recorder acknowledgements of step k-1 are in (rocket_core.schedule.DYNAMICS_WAITS).
+A participant silent for ``participant_timeout_s`` aborts the run with an error naming
+the node and topic; the final status is latched on /lockstep/status.
+"""
+from __future__ import annotations
+
+import sys
+import time
+
+from rclpy.node import Node
+from rocket_msgs.msg import AeroLoads, Environment, FlightEvent, RecoveryLoads, RocketState, RunStatus, StepAck
+from rosgraph_msgs.msg import Clock
+
+from rocket_core.ros import conversions as cv
+from rocket_core.ros.participant import (EXIT_ERROR, EXIT_OK, EXIT_TIMEOUT, load_node_config, spin_node,
+                                         steady_timer, wait_matched)
+from rocket_core.ros.qos import topic_profile
+from rocket_core.schedule import DYNAMICS_WAITS, PARTICIPANTS, TOPICS, producer_of, subscribers_of
+
+from .model import DynamicsModel
+
+STARTUP_TIMEOUT_S = 90.0
+CLOSE_TIMEOUT_S = 20.0
+
+
+class DynamicsNode(Node):
+    def __init__(self):
+        super().__init__("dynamics")
+        self.exit_code = None
+        self.cfg = load_node_config(self)
+        self.dt = self.cfg.mission.exchange_step_s
+        self.timeout = self.cfg.mission.participant_timeout_s
+        self.model = DynamicsModel(self.cfg)
+        outs = {"clock": Clock, "state": RocketState, "events": FlightEvent, "status": RunStatus}
+        self.pubs = {k: self.create_publisher(c, TOPICS[k].name, topic_profile(k)) for k, c in outs.items()}
+        self.expected = {k: len(subscribers_of(k)) for k in outs}
+        self.expected["status"] = len(TOPICS["status"].consumers)
+        ins = {"environment": Environment, "aero_loads": AeroLoads, "recovery_loads": RecoveryLoads,
+               "sensor_ack": StepAck, "recorder_ack": StepAck}
+        self.buf = {k: {} for k in ins}
+        for k, c in ins.items():
+            self.create_subscription(c, TOPICS[k].name, self._make_cb(k), topic_profile(k))
+        self.ready = set()
+        self.create_subscription(StepAck, TOPICS["ready"].name, self._on_ready, topic_profile("ready"))
+        self.s = self.model.initial_state()
+        self.pending = []
+        self.running = False
+        self.final_step = None
+        self.closing_since = None
+        self.final_code = EXIT_OK
+        self.t0 = time.monotonic()
+        self.t_wait = time.monotonic()
+        steady_timer(self, 0.05, self._tick)
+
+    # ------------------------------------------------------------------ inputs
+    def _make_cb(self, key):
+        def cb(msg):
+            if key == "recorder_ack" and msg.participant == "recorder:closed":
+                self.get_logger().info("recorder closed the MCAP file; dynamics exits")
+                self.exit_code = self.final_code
+                return
+            self.buf[key][msg.step] = msg
+            if self.running:
+                self._try_advance()
+        return cb
+
+    def _on_ready(self, msg):
+        self.ready.add(msg.participant)
+
+    def _have(self, k):
+        for key, off in DYNAMICS_WAITS.items():
+            need = k + off
+            if need >= 0 and need not in self.buf[key]:
+                return False
+        return True
+
+    def _missing(self, k):
+        out = []
+        for key, off in DYNAMICS_WAITS.items():
+            need = k + off
+            if need >= 0 and need not in self.buf[key]:
+                out.append(f"{TOPICS[key].name} (step {need}) from node '{producer_of(key)}'")
+        return out
+
+    # ------------------------------------------------------------------ lockstep
+    def _publish_step(self):
+        vs = self.model.observe(self.s)
+        self.pubs["state"].publish(cv.state_to_msg(vs))          # state first: it is on the critical path
+        self.pubs["clock"].publish(Clock(clock=cv.stamp(vs.t)))
+        for e in self.pending:
+            self.pubs["events"].publish(cv.event_to_msg(e))
+        self.pending = []
+        self.t_wait = time.monotonic()
+
+    def _try_advance(self):
+        k = self.s.step
+        if self.final_step is not None:
+            if self.closing_since is None and all(k in self.buf[key] for key in DYNAMICS_WAITS):
+                self._finish(RunStatus.FINISHED, "touchdown" if self.s.landed else "max_time_s reached")
+            return
+        if not self._have(k):
+            return
+        if self.model.finished(self.s):
+            self.final_step = k
+            self._try_advance()
+            return
+        b = self.buf
+        aero = cv.aero_from_msg(b["aero_loads"].pop(k), self.dt)
+        rec = cv.recovery_from_msg(b["recovery_loads"].pop(k), self.dt)
+        env = cv.env_from_msg(b["environment"].pop(k), self.dt)
+        b["sensor_ack"].pop(k - 1, None)
+        b["recorder_ack"].pop(k - 1, None)
+        try:
+            self.s, self.pending = self.model.advance(self.s, aero, rec, env)
+        except Exception as exc:
+            self.get_logger().fatal(f"dynamics: step {k} failed: {exc!r}")
+            self._finish(RunStatus.ABORTED, f"dynamics model failed at step {k}: {exc!r}", EXIT_ERROR)
+            return
+        self._publish_step()
+
+    def _finish(self, status, reason, code=EXIT_OK):
+        self.final_code = code
+        msg = RunStatus(status=status, final_step=self.s.step, reason=reason)
+        msg.header.stamp = cv.stamp(self.s.t)
+        self.pubs["status"].publish(msg)
+        self.closing_since = time.monotonic()
+        self.running = False
+        lvl = self.get_logger().info if status == RunStatus.FINISHED else self.get_logger().error
+        lvl(f"run {'finished' if status == RunStatus.FINISHED else 'ABORTED'} at step {self.s.step} "
+            f"(t = {self.s.t:.2f} s): {reason}")
+
+    def _tick(self):
+        now = time.monotonic()
+        if self.closing_since is not None:
+            limit = CLOSE_TIMEOUT_S if self.final_code == EXIT_OK else 3.0
+            if now - self.closing_since > limit:
+                self.get_logger().error("recorder did not confirm closing the MCAP file; exiting")
+                self.exit_code = self.final_code if self.final_code != EXIT_OK else EXIT_TIMEOUT
+            return
+        if not self.running:
+            want = set(PARTICIPANTS) - {"dynamics"}
+            unmatched = wait_matched(self.pubs, self.expected)
+            if want <= self.ready and not unmatched:
+                self.get_logger().info(f"all participants ready after {now - self.t0:.1f} s; starting lockstep")
+                self.running = True
+                self._publish_step()
+            elif now - self.t0 > STARTUP_TIMEOUT_S:
+                names = sorted(want - self.ready)
+                self._finish(RunStatus.ABORTED, f"start-up timeout: not ready: {names}; unmatched topics: "
+                                                f"{[TOPICS[k].name for k in unmatched]}", EXIT_TIMEOUT)
+            return
+        if now - self.t_wait > self.timeout:
+            missing = self._missing(self.s.step) if self.final_step is None else [
+                f"{TOPICS[k].name} (step {self.s.step}) from node '{producer_of(k)}'"
+                for k in DYNAMICS_WAITS if self.s.step not in self.buf[k]]
+            reason = (f"lockstep timeout at step {self.s.step} (t = {self.s.t:.2f} s): nothing from "
+                      f"{', '.join(missing)} within {self.timeout:.1f} s")
+            self._finish(RunStatus.ABORTED, reason, EXIT_TIMEOUT)
+
+
+def main():
+    sys.exit(spin_node(DynamicsNode))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,144 @@
+"""Solid motor: RASP .eng thrust curve and RockSim .rse propellant-mass column.
+
+The .eng header gives total and propellant mass; the .rse ``m`` column gives the
+propellant mass [g] against time. Where no .rse is given the propellant mass follows the
+burnt impulse fraction (the usual RASP assumption).
+"""
+from __future__ import annotations
+
+import bisect
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+
+class MotorFileError(ValueError):
+    """A motor file that cannot be read, naming the file and line."""
+
+
+@dataclass(frozen=True)
+class ThrustCurve:
+    """Piecewise-linear thrust and propellant mass against time since ignition."""
+
+    designation: str
+    time_s: tuple
+    thrust_n: tuple
+    propellant_time_s: tuple
+    propellant_kg: tuple
+    total_mass_kg: float
+    propellant_mass_kg: float
+
+    @property
+    def hardware_mass_kg(self) -> float:
+        return self.total_mass_kg - self.propellant_mass_kg
+
+    @property
+    def burn_time_s(self) -> float:
+        return self.time_s[-1]
+
+    def thrust(self, t: float) -> float:
+        """Thrust [N] at time t [s] after ignition (0 before and after the curve)."""
+        return _interp(self.time_s, self.thrust_n, t)
+
+    def propellant(self, t: float) -> float:
+        """Propellant mass [kg] left at time t [s]."""
+        if t <= self.propellant_time_s[0]:
+            return self.propellant_kg[0]
+        if t >= self.propellant_time_s[-1]:
+            return self.propellant_kg[-1]
+        return _interp(self.propellant_time_s, self.propellant_kg, t)
+
+    def total_impulse(self) -> float:
+        """Trapezoidal total impulse [N s]."""
+        t, f = self.time_s, self.thrust_n
+        return sum(0.5 * (f[i] + f[i + 1]) * (t[i + 1] - t[i]) for i in range(len(t) - 1))
+
+
+def _interp(xs, ys, x):
+    """Linear interpolation on increasing xs; 0 outside [xs[0], xs[-1]] (thrust off)."""
+    if x < xs[0] or x > xs[-1]:
+        return 0.0
+    i = bisect.bisect_right(xs, x) - 1
+    if i >= len(xs) - 1:
+        return ys[-1]
+    x0, x1 = xs[i], xs[i + 1]
+    return ys[i] + (ys[i + 1] - ys[i]) * (x - x0) / (x1 - x0)
+
+
+def read_eng(path: str | Path) -> tuple:
+    """Parse a RASP .eng file -> (designation, total_kg, propellant_kg, times, thrusts).
+
+    A (0, 0) point is prepended when the curve does not start at t = 0, as RASP readers do.
+    """
+    path = Path(path)
+    header = None
+    times, thrusts = [], []
+    for lineno, raw in enumerate(path.read_text().splitlines(), start=1):
+        line = raw.split(";")[0].strip()
+        if not line:
+            continue
+        parts = line.split()
+        if header is None:
+            if len(parts) < 7:
+                raise MotorFileError(f"{path}:{lineno}: RASP header needs 7 fields "
+                                     f"(name diameter length delays propellant_kg total_kg maker), got {len(parts)}")
+            try:
+                header = (parts[0], float(parts[4]), float(parts[5]))
+            except ValueError:
+                raise MotorFileError(f"{path}:{lineno}: propellant and total mass must be numbers: {raw!r}") from None
+            continue
+        if len(parts) != 2:
+            raise MotorFileError(f"{path}:{lineno}: a data line needs 'time thrust', got {raw!r}")
+        try:
+            t, f = float(parts[0]), float(parts[1])
+        except ValueError:
+            raise MotorFileError(f"{path}:{lineno}: time and thrust must be numbers, got {raw!r}") from None
+        if times and t <= times[-1]:
+            raise MotorFileError(f"{path}:{lineno}: time {t} does not increase (previous {times[-1]})")
+        if f < 0:
+            raise MotorFileError(f"{path}:{lineno}: negative thrust {f}")
+        times.append(t)
+        thrusts.append(f)
+    if header is None or len(times) < 2:
+        raise MotorFileError(f"{path}: no RASP header or fewer than 2 data points")
+    if times[0] > 0:
+        times.insert(0, 0.0)
+        thrusts.insert(0, 0.0)
+    name, prop_kg, total_kg = header
+    if not (0 < prop_kg < total_kg):
+        raise MotorFileError(f"{path}: header masses must satisfy 0 < propellant ({prop_kg}) < total ({total_kg}) kg")
+    return name, total_kg, prop_kg, tuple(times), tuple(thrusts)
+
+
+def read_rse_propellant(path: str | Path) -> tuple:
+    """Parse a RockSim .rse file -> (times [s], propellant masses [kg])."""
+    path = Path(path)
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError as exc:
+        raise MotorFileError(f"{path}: not valid XML: {exc}") from None
+    pts = root.findall(".//eng-data")
+    if len(pts) < 2:
+        raise MotorFileError(f"{path}: fewer than 2 <eng-data> points")
+    times = tuple(float(p.get("t")) for p in pts)
+    mass = tuple(float(p.get("m")) / 1000.0 for p in pts)
+    if any(b <= a for a, b in zip(times, times[1:])):
+        raise MotorFileError(f"{path}: <eng-data> times must increase")
+    return times, mass
+
+
+def load_motor(eng_path, rse_path=None) -> ThrustCurve:
+    """Build a :class:`ThrustCurve` from a .eng file and, if given, the .rse mass column."""
+    name, total, prop, times, thrusts = read_eng(eng_path)
+    if rse_path is not None:
+        pt, pm = read_rse_propellant(rse_path)
+        if abs(pm[0] - prop) > 1e-3 * prop:
+            raise MotorFileError(f"{rse_path}: initial propellant {pm[0]} kg differs from the .eng header {prop} kg")
+    else:
+        # propellant burnt in proportion to impulse
+        cum = [0.0]
+        for i in range(len(times) - 1):
+            cum.append(cum[-1] + 0.5 * (thrusts[i] + thrusts[i + 1]) * (times[i + 1] - times[i]))
+        pt = times
+        pm = tuple(prop * (1.0 - c / cum[-1]) for c in cum)
+    return ThrustCurve(name, times, thrusts, tuple(pt), tuple(pm), total, prop)

@@ -1,0 +1,1 @@
+"""Environment: US Standard Atmosphere 1976 and mean wind at the vehicle."""

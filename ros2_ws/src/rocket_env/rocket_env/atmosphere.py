@@ -1,0 +1,90 @@
+"""U.S. Standard Atmosphere 1976, layer model from -5 km to 86 km geometric.
+
+Constants and layers from NOAA-S/T 76-1562 (physics-notes 3.1). Above 86 km the model
+continues isothermally at the 86 km temperature (a documented extension; the upper
+model of the 1976 standard is not implemented here). Below -5 km a ``ValueError`` is
+raised. Hand-written scalar code for the per-step call (ambiance is ~100x slower per
+scalar call and stops at 81 km, physics-notes 3.3); ``us76_array`` vectorises it.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+R_STAR = 8314.32          # N m / (kmol K)
+M0 = 28.9644              # kg / kmol
+G0 = 9.80665              # m / s^2
+R0 = 6356766.0            # m, effective Earth radius for geopotential height
+GAMMA = 1.40
+R_AIR = R_STAR / M0       # 287.053 J / (kg K)
+GMR = G0 * M0 / R_STAR    # 0.034163194736310 K / m
+SUTHERLAND_BETA = 1.458e-6
+SUTHERLAND_S = 110.4
+Z_MIN = -5000.0
+Z_MAX_LAYERS = 86000.0
+
+# base geopotential height [m'], lapse rate [K/m'], base temperature [K]
+_H = (0.0, 11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0, 84852.0)
+_L = (-0.0065, 0.0, 0.0010, 0.0028, 0.0, -0.0028, -0.0020)
+_T = [288.15]
+_P = [101325.0]
+for _i in range(7):
+    _dh = _H[_i + 1] - _H[_i]
+    _t1 = _T[_i] + _L[_i] * _dh
+    if _L[_i] == 0.0:
+        _p1 = _P[_i] * math.exp(-GMR * _dh / _T[_i])
+    else:
+        _p1 = _P[_i] * (_T[_i] / _t1) ** (GMR / _L[_i])
+    _T.append(_t1)
+    _P.append(_p1)
+_T = tuple(_T)
+_P = tuple(_P)
+
+
+@dataclass(frozen=True)
+class AtmosphereState:
+    temperature: float      # K
+    pressure: float         # Pa
+    density: float          # kg/m^3
+    speed_of_sound: float   # m/s
+    viscosity: float        # Pa s
+    geopotential_altitude: float  # m'
+
+
+def geopotential(z: float) -> float:
+    """Geopotential height [m'] of geometric altitude z [m]."""
+    return R0 * z / (R0 + z)
+
+
+def us76(z: float) -> AtmosphereState:
+    """US76 at geometric altitude z [m], -5000 <= z (isothermal above 86 km)."""
+    if not (z >= Z_MIN):
+        raise ValueError(f"US76: altitude {z!r} m is below the model's lower limit {Z_MIN} m")
+    h = geopotential(z)
+    if h >= _H[7]:
+        t = _T[7]
+        p = _P[7] * math.exp(-GMR * (h - _H[7]) / t)
+    else:
+        i = 0
+        while i < 6 and h >= _H[i + 1]:
+            i += 1
+        lb, tb, pb, hb = _L[i], _T[i], _P[i], _H[i]
+        t = tb + lb * (h - hb)
+        if lb == 0.0:
+            p = pb * math.exp(-GMR * (h - hb) / tb)
+        else:
+            p = pb * (tb / t) ** (GMR / lb)
+    rho = p / (R_AIR * t)
+    a = math.sqrt(GAMMA * R_AIR * t)
+    mu = SUTHERLAND_BETA * t ** 1.5 / (t + SUTHERLAND_S)
+    return AtmosphereState(t, p, rho, a, mu, h)
+
+
+def us76_array(z) -> dict:
+    """Vectorised :func:`us76` over an array of altitudes [m] -> dict of arrays."""
+    z = np.asarray(z, dtype=float)
+    out = [us76(float(v)) for v in z.ravel()]
+    return {k: np.array([getattr(o, k) for o in out]).reshape(z.shape)
+            for k in ("temperature", "pressure", "density", "speed_of_sound", "viscosity")}

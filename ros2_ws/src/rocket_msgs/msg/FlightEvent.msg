@@ -1,0 +1,6 @@
+# A discrete flight event (ignition, rail exit, burnout, apogee, deployments, touchdown).
+std_msgs/Header header            # stamp = event time in sim time
+uint64 step                       # lockstep step at which it was detected
+string name
+string source_node
+float64 value                     # event-specific (e.g. apogee altitude, deployment airspeed)

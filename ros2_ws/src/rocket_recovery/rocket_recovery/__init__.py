@@ -1,0 +1,1 @@
+"""Recovery: parachute triggers, inflation (Macha) and drag."""

@@ -1,0 +1,35 @@
+"""recovery node: deployment triggers, parachute inflation and drag for step k."""
+from __future__ import annotations
+
+import sys
+
+from rocket_msgs.msg import Environment, FlightEvent, RecoveryLoads, RocketState
+
+from rocket_core.ros import conversions as cv
+from rocket_core.ros.participant import Participant, spin_node
+
+from .parachute import RecoveryModel
+
+
+class RecoveryNode(Participant):
+    def __init__(self):
+        super().__init__("recovery", {"state": RocketState, "environment": Environment},
+                         {"recovery_loads": RecoveryLoads, "events": FlightEvent})
+        self.model = RecoveryModel(self.cfg)
+        self.rs = self.model.initial_state()
+
+    def on_step(self, step, msgs):
+        state = cv.state_from_msg(msgs["state"], self.dt)
+        env = cv.env_from_msg(msgs["environment"], self.dt)
+        self.rs, out, events = self.model.step(self.rs, state, env)
+        for e in events:
+            self.publish("events", cv.event_to_msg(e))
+        self.publish("recovery_loads", cv.recovery_to_msg(out))
+
+
+def main():
+    sys.exit(spin_node(RecoveryNode))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,1 @@
+"""Virtual sensors: IMU, GNSS and ground truth on standard messages."""

@@ -1,0 +1,18 @@
+"""Shared fixtures: the default mission file and derived copies."""
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+DEFAULT_CONFIG = ROOT / "ros2_ws" / "src" / "rocket_bringup" / "config" / "ad_astra_ii.yaml"
+
+
+@pytest.fixture(scope="session")
+def default_config_path():
+    return DEFAULT_CONFIG
+
+
+@pytest.fixture(scope="session")
+def default_cfg():
+    from rocket_core.config import load_config
+    return load_config(DEFAULT_CONFIG)
