@@ -81,7 +81,12 @@ class Graph:
                     pass
 
     def stop(self, grace=STOP_GRACE_S):
-        """SIGINT everything still running (recorder closes its file), then SIGKILL after `grace`."""
+        """SIGINT everything still running (recorder closes its file), then SIGKILL after `grace`.
+
+        A stopped (SIGSTOP, hung in a debugger) process cannot act on SIGINT: it is killed at once.
+        """
+        frozen = [n for n, p in self.procs.items() if p.poll() is None and _is_stopped(p.pid)]
+        self.signal_all(signal.SIGKILL, frozen)
         self.signal_all(signal.SIGINT)
         t_end = time.monotonic() + grace
         while time.monotonic() < t_end and any(p.poll() is None for p in self.procs.values()):
@@ -98,6 +103,14 @@ class Graph:
         except FileNotFoundError:
             return ""
         return "\n".join("    " + line for line in text[-lines:])
+
+
+def _is_stopped(pid: int) -> bool:
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return False
+    return stat.rsplit(")", 1)[1].split()[0] in ("T", "t")
 
 
 def describe_exit(rc: int) -> str:

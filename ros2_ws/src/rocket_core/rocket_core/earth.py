@@ -65,3 +65,13 @@ def earth_from_config(cfg) -> Wgs84Earth:
     """Build the Earth model named by ``cfg.earth`` (model, rotation)."""
     omega = WGS84_OMEGA if cfg.earth.rotation else 0.0
     return Wgs84Earth(omega=omega, spherical=(cfg.earth.model == "spherical"))
+
+
+WGS84_M = 0.00344978650684   # omega^2 a^2 b / GM (physics-notes 8.1, computed)
+
+
+def normal_gravity(lat_rad: float, h_m: float) -> float:
+    """WGS-84 normal gravity at height h above the ellipsoid (NIMA TR8350.2 eq. 4-3), m/s^2."""
+    s2 = math.sin(lat_rad) ** 2
+    return somigliana(lat_rad) * (1.0 - 2.0 / WGS84_A * (1.0 + WGS84_F + WGS84_M - 2.0 * WGS84_F * s2) * h_m
+                                  + 3.0 / WGS84_A ** 2 * h_m * h_m)

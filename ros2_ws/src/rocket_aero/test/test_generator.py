@@ -1,0 +1,79 @@
+"""Semi-empirical generator against closed forms (slender-body nose, thin-wing theory, Barrowman fins)."""
+import math
+from pathlib import Path
+
+import pytest
+
+from rocket_aero.generator import Generator, fin_cna_single
+from rocket_core.config import load_config
+from rocket_core.geometry import FinPlanform
+from rocket_dynamics.mass import MassModel
+from rocket_dynamics.motor import load_motor
+
+CONFIG = Path(__file__).resolve().parents[2] / "rocket_bringup" / "config" / "ad_astra_ii.yaml"
+
+
+@pytest.fixture(scope="module")
+def gen():
+    cfg = load_config(CONFIG)
+    v = cfg.vehicle
+    motor = load_motor(cfg.resolve(v.motor.eng_file), cfg.resolve(v.motor.rse_file))
+    return Generator(cfg, MassModel(v, motor))
+
+
+def test_nose_normal_force_slope_is_two_per_radian(gen):
+    # slender-body theory: CN_alpha = 2 (A_base - A_tip) / A_ref = 2 for a nose of body diameter
+    nose = [c for c in gen.components(0.5) if c[0] == "nose"][0]
+    assert nose[1] == pytest.approx(2.0, rel=1e-9)
+    # von Karman CP: X = L - V / A_base; V / (A L) = 1/2 for the Haack C = 0 body
+    assert nose[2] == pytest.approx(0.5 * 0.695, rel=2e-3)
+
+
+def test_barrowman_fin_slope_subsonic_hand_calculation(gen):
+    f = gen.fins
+    # Diederich form written out: 2 pi (s^2/A_ref) / (1 + sqrt(1 + (beta s^2 / (A cos Gamma_c))^2)), M = 0.3
+    s, a_ref = 0.195, math.pi * 0.131 ** 2 / 4
+    area = 0.5 * (0.445 + 0.075) * 0.195
+    gc = math.atan2(0.370 + 0.0375 - 0.2225, 0.195)
+    beta = math.sqrt(1 - 0.09)
+    hand = 2 * math.pi * (s * s / a_ref) / (1 + math.sqrt(1 + (beta * s * s / (area * math.cos(gc))) ** 2))
+    assert fin_cna_single(0.3, f, a_ref) == pytest.approx(hand, rel=1e-9)
+
+
+@pytest.mark.parametrize("mach", [2.0, 2.6])
+def test_supersonic_fin_slope_within_5_percent_of_linear_theory(gen, mach):
+    f, a_ref = gen.fins, gen.a_ref
+    linear = 4.0 / math.sqrt(mach * mach - 1.0) * f.area / a_ref
+    assert fin_cna_single(mach, f, a_ref) == pytest.approx(linear, rel=0.05)
+
+
+def test_vehicle_cp_matches_hand_barrowman_subsonic(gen):
+    """Barrowman CP at Mach 0.3 from the component terms, written out by hand."""
+    a_ref, d = math.pi * 0.131 ** 2 / 4, 0.131
+    # nose: CN 2 at 0.5 L (Haack C = 0)
+    cn_n, x_n = 2.0, 0.3475
+    # boattail: 2 (A_aft - A_ref)/A_ref at x_b + l (1 - ...) ; conical frustum CP formula
+    r1, r2, lb, xb = 0.0655, 0.052, 0.131, 2.810
+    cn_b = 2 * ((r2 / r1) ** 2 - 1)
+    x_b = xb + lb / 3 * (1 + (1 - r1 / r2) / (1 - (r1 / r2) ** 2))
+    # fins: 3 fins (x 1.5), interference 1 + r/(s + r), CP at 0.25 MAC
+    cr, ct, s, xt = 0.445, 0.075, 0.195, 0.370
+    area = 0.5 * (cr + ct) * s
+    gc = math.atan2(xt + ct / 2 - cr / 2, s)
+    beta = math.sqrt(1 - 0.09)
+    cn1 = 2 * math.pi * (s * s / a_ref) / (1 + math.sqrt(1 + (beta * s * s / (area * math.cos(gc))) ** 2))
+    cn_f = 1.5 * (1 + r1 / (s + r1)) * cn1
+    mac = 2 / 3 * (cr * cr + cr * ct + ct * ct) / (cr + ct)
+    x_f = 2.365 + xt / 3 * (cr + 2 * ct) / (cr + ct) + 0.25 * mac
+    x_cp = (cn_n * x_n + cn_b * x_b + cn_f * x_f) / (cn_n + cn_b + cn_f)
+    _, x_gen = gen.normal(0.3, 1e-6)
+    assert x_gen == pytest.approx(x_cp, rel=0.05)
+    # the vehicle is statically stable with the CG at 2.0965 m (lift-off)
+    assert x_gen > 2.0965 + d
+
+
+def test_zero_incidence_drag_in_expected_range(gen):
+    # semi-empirical rockets of this class: C_D0 between 0.3 and 0.7 from Mach 0.3 to 2.6 (power off)
+    for m in (0.3, 0.9, 1.1, 1.5, 2.2, 2.6):
+        assert 0.3 < gen.drag0(m, False) < 0.7
+        assert gen.drag0(m, True) < gen.drag0(m, False)   # a thrusting motor fills the base

@@ -1,0 +1,212 @@
+"""The node graph end to end: real rclpy processes over Fast DDS on isolated ROS domains,
+the MCAP read back with rosbags, equality with the in-process runner, determinism, and
+what happens when a node dies or the user presses Ctrl-C."""
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from rosbags.highlevel import AnyReader
+
+from rocket_bringup import mcap_io
+from rocket_bringup.flight_from_mcap import flight_from_mcap
+from rocket_bringup.inprocess import run_inprocess
+from rocket_bringup.launcher import run_graph
+from rocket_core.config import load_config
+from rocket_core.config_tools import derived_config
+from rocket_core.results import summarize
+from rocket_core.schedule import PARTICIPANTS, TOPICS
+
+pytestmark = pytest.mark.graph
+KILL_LIMIT_S = 10.0
+
+
+def read_all(path: Path):
+    """topic -> list of (log time, raw bytes), every message deserialised once with rosbags."""
+    out = {}
+    with AnyReader([path]) as reader:
+        for conn, ts, raw in reader.messages(connections=reader.connections):
+            reader.deserialize(raw, conn.msgtype)       # raises on any malformed message
+            out.setdefault(conn.topic, []).append((ts, bytes(raw)))
+    return out
+
+
+@pytest.fixture(scope="module")
+def nominal(tmp_path_factory, default_config_path):
+    runs = tmp_path_factory.mktemp("runs")
+    res = run_graph(default_config_path, name="graph_nominal", runs_dir=str(runs), domain_id=151)
+    assert res.code == 0, res.message
+    return res
+
+
+def test_graph_flies_to_touchdown_and_loses_no_message(nominal):
+    msgs = read_all(nominal.mcap)
+    flight = flight_from_mcap(nominal.mcap)
+    steps = len(flight.t)
+    assert {e.name for e in flight.events} >= {"rail_exit", "burnout", "apogee", "drogue_deploy", "touchdown"}
+    for t in TOPICS.values():
+        n = len(msgs.get(t.name, []))
+        if t.per_step:
+            assert n == steps, f"{t.name}: {n} messages for {steps} lockstep steps"
+    gnss_every = 10
+    assert len(msgs["/gnss/fix"]) == (steps - 1) // gnss_every + 1
+    assert len(msgs["/rocket/events"]) == 7
+    assert len(msgs["/lockstep/ready"]) == len(PARTICIPANTS) - 1
+    assert len(msgs["/lockstep/status"]) == 1
+    # log time = sim time: the state of step k is logged at k * dt
+    st = msgs["/rocket/state"]
+    assert st[0][0] == 0 and st[-1][0] == (steps - 1) * 10_000_000
+
+
+def test_mcap_is_rosbag2_shaped(nominal):
+    from mcap.reader import make_reader
+    with open(nominal.mcap, "rb") as f:
+        r = make_reader(f)
+        assert r.get_header().profile == "ros2"
+        summ = r.get_summary()
+        for ch in summ.channels.values():
+            assert ch.message_encoding == "cdr"
+            assert "offered_qos_profiles" in ch.metadata and ch.metadata["offered_qos_profiles"].startswith("- history")
+            assert summ.schemas[ch.schema_id].encoding == "ros2msg"
+        imu_schema = [s for s in summ.schemas.values() if s.name == "sensor_msgs/msg/Imu"][0].data.decode()
+        for dep in ("MSG: geometry_msgs/Quaternion", "MSG: geometry_msgs/Vector3", "MSG: std_msgs/Header",
+                    "MSG: builtin_interfaces/Time"):
+            assert dep in imu_schema
+        assert any(m.name == "rosbag2" for m in r.iter_metadata())
+    assert (nominal.run_dir / "metadata.yaml").is_file()
+
+
+def test_graph_equals_in_process_runner(nominal, default_cfg):
+    ref = run_inprocess(default_cfg)
+    got = flight_from_mcap(nominal.mcap)
+    assert len(got.t) == len(ref.t)
+    for a, b in zip(got.final_state, ref.final_state):
+        assert a == pytest.approx(b, rel=1e-9, abs=1e-12)
+    assert summarize(got).apogee_m == pytest.approx(summarize(ref).apogee_m, rel=1e-9)
+    assert summarize(got).touchdown_time_s == pytest.approx(summarize(ref).touchdown_time_s, rel=1e-9)
+
+
+def test_same_seed_gives_identical_payloads(tmp_path):
+    cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
+                         tmp_path / "short.yaml", {"mission.max_time_s": 12.0, "mission.name": "det"})
+    runs = []
+    for i in range(2):
+        res = run_graph(cfg, name=f"det{i}", runs_dir=str(tmp_path / "runs"), domain_id=161 + i)
+        assert res.code == 0, res.message
+        runs.append(read_all(res.mcap))
+    assert runs[0].keys() == runs[1].keys()
+    for topic in runs[0]:
+        a = sorted(runs[0][topic])
+        b = sorted(runs[1][topic])
+        assert a == b, f"{topic} differs between two runs with the same seed"
+    assert len(runs[0]["/imu/data"]) == 1201
+
+
+# ---------------------------------------------------------------------------- faults
+def start_cli(cfg: Path, runs: Path, domain: int):
+    env = dict(os.environ)
+    return subprocess.Popen([sys.executable, "-m", "rocket_bringup.cli", "run", "--config", str(cfg),
+                             "--runs-dir", str(runs), "--domain-id", str(domain)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+
+
+def wait_running(run_dir: Path, timeout=60.0):
+    t0 = time.monotonic()
+    log = run_dir / "logs" / "dynamics.log"
+    while time.monotonic() - t0 < timeout:
+        if log.exists() and "starting lockstep" in log.read_text(errors="replace"):
+            time.sleep(1.5)
+            return
+        time.sleep(0.1)
+    raise AssertionError("graph did not start")
+
+
+def node_pid(name: str, cfg: Path) -> int:
+    pkg, exe = __import__("rocket_core.schedule", fromlist=["EXECUTABLES"]).EXECUTABLES[name]
+    for d in Path("/proc").iterdir():
+        if not d.name.isdigit():
+            continue
+        try:
+            cmd = (d / "cmdline").read_bytes().split(b"\0")
+        except OSError:
+            continue
+        text = [c.decode(errors="replace") for c in cmd]
+        if any(t.endswith("/" + exe) for t in text) and any(str(cfg) in t for t in text):
+            return int(d.name)
+    raise AssertionError(f"no process for {name}")
+
+
+def long_config(tmp_path, name):
+    return derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
+                          tmp_path / f"{name}.yaml", {"mission.name": name}).resolve()
+
+
+def assert_mcap_reads(path: Path):
+    assert path.is_file() and mcap_io.is_complete(path)
+    msgs = read_all(path)
+    assert len(msgs["/rocket/state"]) > 50
+    return msgs
+
+
+@pytest.mark.parametrize("victim", PARTICIPANTS)
+def test_killing_a_node_stops_the_run_naming_it(tmp_path, victim):
+    domain = 171 + PARTICIPANTS.index(victim)
+    cfg = long_config(tmp_path, f"kill_{victim}")
+    proc = start_cli(cfg, tmp_path / "runs", domain)
+    run_dir = tmp_path / "runs" / f"kill_{victim}"
+    wait_running(run_dir)
+    os.kill(node_pid(victim, cfg), signal.SIGKILL)
+    t_kill = time.monotonic()
+    out, err = proc.communicate(timeout=60)
+    stopped_in = time.monotonic() - t_kill
+    assert proc.returncode not in (0, None)
+    assert stopped_in < KILL_LIMIT_S
+    assert f"node '{victim}' killed by SIGKILL" in err
+    produced = [t.name for t in TOPICS.values() if victim in t.producers]
+    assert all(t in err for t in produced)
+    assert "Traceback" not in err
+    msgs = assert_mcap_reads(run_dir / f"kill_{victim}.mcap")
+    # everything recorded up to the fault: the per-step topics stop together (within the lockstep window)
+    n_state = len(msgs["/rocket/state"])
+    if victim not in ("recorder",):
+        assert abs(len(msgs["/rocket/environment"]) - n_state) <= 2
+
+
+def test_hung_node_times_out_naming_node_and_topic(tmp_path):
+    cfg = long_config(tmp_path, "hung")
+    proc = start_cli(cfg, tmp_path / "runs", 181)
+    run_dir = tmp_path / "runs" / "hung"
+    wait_running(run_dir)
+    pid = node_pid("aero", cfg)
+    os.kill(pid, signal.SIGSTOP)
+    t0 = time.monotonic()
+    try:
+        out, err = proc.communicate(timeout=60)
+    finally:
+        try:
+            os.kill(pid, signal.SIGCONT)
+        except ProcessLookupError:
+            pass
+    assert time.monotonic() - t0 < KILL_LIMIT_S
+    assert proc.returncode not in (0, None)
+    assert "node 'dynamics' exited with code 3" in err
+    assert "/rocket/aero_loads" in err and "from node 'aero'" in err
+    assert_mcap_reads(run_dir / "hung.mcap")
+
+
+def test_sigint_ends_the_run_cleanly_with_a_complete_mcap(tmp_path):
+    cfg = long_config(tmp_path, "sigint")
+    proc = start_cli(cfg, tmp_path / "runs", 183)
+    run_dir = tmp_path / "runs" / "sigint"
+    wait_running(run_dir)
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=30)
+    assert proc.returncode == 130
+    assert "interrupted (SIGINT)" in err and "Traceback" not in err
+    msgs = assert_mcap_reads(run_dir / "sigint.mcap")
+    assert "partial" in out
+    assert math.isfinite(len(msgs["/imu/data"]))
