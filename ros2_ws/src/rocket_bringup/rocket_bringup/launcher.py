@@ -23,6 +23,10 @@ from . import mcap_io
 
 EXIT_INTERRUPTED = 130
 STOP_GRACE_S = 5.0
+# Nodes off the lockstep critical path (dynamics -> environment -> aero/recovery -> dynamics)
+# run at a lower CPU priority so that, on a 2-core machine, the critical chain is served
+# first; the one-step acknowledgement window bounds how far they can fall behind.
+NICE = {"recorder": 5, "virtual_sensor": 5}
 
 
 def find_executable(pkg: str, exe: str) -> Path:
@@ -69,8 +73,10 @@ class Graph:
                 cmd += ["-p", f"run_dir:={self.run_dir.resolve()}"]
             log = open(self.log_dir / f"{name}.log", "wb")
             self.logs[name] = log
+            nice = NICE.get(name, 0)
             self.procs[name] = subprocess.Popen(cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT,
-                                                stdin=subprocess.DEVNULL, start_new_session=True)
+                                                stdin=subprocess.DEVNULL, start_new_session=True,
+                                                preexec_fn=(lambda n=nice: os.nice(n)) if nice else None)
 
     def signal_all(self, sig, names=None):
         for name, p in self.procs.items():
