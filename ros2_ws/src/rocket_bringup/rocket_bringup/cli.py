@@ -4,6 +4,7 @@
   rocket-twin fly      [--config FILE] [--mode lockstep|monolithic]     fly in one process (no DDS)
   rocket-twin validate [--config FILE]                                   check a mission file
   rocket-twin summary  FILE.mcap                                         summary of a recorded run
+  rocket-twin replay   FILE.mcap [--rate R]                              republish a recorded run (R x sim time, 0 = fast)
 """
 from __future__ import annotations
 
@@ -40,6 +41,9 @@ def main(argv=None) -> int:
             p.add_argument("--mode", choices=("lockstep", "monolithic"), default="lockstep")
     p = sub.add_parser("summary")
     p.add_argument("mcap", type=Path)
+    p = sub.add_parser("replay")
+    p.add_argument("mcap", type=Path)
+    p.add_argument("--rate", type=float, default=1.0, help="multiple of recorded sim time; 0 = as fast as possible")
     args = ap.parse_args(argv)
 
     from rocket_core.config import ConfigError, load_config
@@ -48,6 +52,16 @@ def main(argv=None) -> int:
     if args.cmd == "run":
         from .launcher import main_run
         return main_run(cfg_path, args.name, args.runs_dir, args.domain_id)
+    if args.cmd == "replay":
+        from .replay import replay
+        if not args.mcap.is_file():
+            print(f"replay: {args.mcap}: file not found", file=sys.stderr)
+            return 2
+        if args.rate < 0:
+            print(f"replay: --rate {args.rate}: must be >= 0 (0 = as fast as possible)", file=sys.stderr)
+            return 2
+        print(f"replayed {replay(args.mcap, args.rate)} messages from {args.mcap}")
+        return 0
     if args.cmd == "summary":
         from .flight_from_mcap import flight_from_mcap
         if not args.mcap.is_file():

@@ -49,6 +49,7 @@ class RecorderNode(Node):
         self.is_ready = False
         self.final_step = None
         self.final_since = None
+        self.exit_at = None
         steady_timer(self, 0.05, self._tick)
 
     def _make_cb(self, key, name):
@@ -83,6 +84,11 @@ class RecorderNode(Node):
         return all(self.bag.counts[name] >= n for name in per_step)
 
     def _tick(self):
+        if self.exit_at is not None:
+            # linger so that the reliable 'closed' message reaches dynamics before the writer goes
+            if time.monotonic() >= self.exit_at:
+                self.exit_code = EXIT_OK
+            return
         if not self.is_ready:
             if self.ready_pub.get_subscription_count() >= 1 and self.ack_pub.get_subscription_count() >= 1:
                 self.ready_pub.publish(cv.ack(StepAck.READY, 0.0, "recorder"))
@@ -95,7 +101,7 @@ class RecorderNode(Node):
                                                                            is not None else 0.5):
             self.close()
             self.ack_pub.publish(cv.ack(self.final_step or 0, 0.0, "recorder:closed"))
-            self.exit_code = EXIT_OK
+            self.exit_at = time.monotonic() + 0.5
 
     def close(self):
         if not self.bag.closed:

@@ -30,11 +30,17 @@ def _a(v) -> np.ndarray:
     return np.array(v, dtype=np.float64)
 
 
+def _stepped(cls, t: float, step: int, frame_id: str):
+    """A new message of a per-step type with its header and step filled in."""
+    m = cls()
+    m.header.stamp = stamp(t)
+    m.header.frame_id = frame_id
+    m.step = step
+    return m
+
+
 def state_to_msg(s: VehicleState) -> RocketState:
-    m = RocketState()
-    m.header.stamp = stamp(s.t)
-    m.header.frame_id = "ecef"
-    m.step = s.step
+    m = _stepped(RocketState, s.t, s.step, "ecef")
     m.position_ecef_m = _a(s.position_ecef)
     m.velocity_ecef_mps = _a(s.velocity_ecef)
     m.quaternion_body_to_ecef = _a(s.q_body_to_ecef)
@@ -69,10 +75,7 @@ def state_from_msg(m: RocketState, dt: float) -> VehicleState:
 
 
 def env_to_msg(e: EnvironmentSample) -> Environment:
-    m = Environment()
-    m.header.stamp = stamp(e.t)
-    m.header.frame_id = "ned"
-    m.step = e.step
+    m = _stepped(Environment, e.t, e.step, "ned")
     m.temperature_k, m.pressure_pa, m.density_kgpm3 = e.temperature, e.pressure, e.density
     m.speed_of_sound_mps, m.dynamic_viscosity_pas = e.speed_of_sound, e.viscosity
     m.geopotential_altitude_m = e.geopotential_altitude
@@ -91,11 +94,8 @@ _COEF = ("ca", "cn", "cy", "cm", "cn_yaw", "cl_roll", "dca_dalpha", "dca_dbeta",
 
 
 def aero_to_msg(a: AeroOutput) -> AeroLoads:
-    m = AeroLoads()
     c = a.coefficients
-    m.header.stamp = stamp(a.t)
-    m.header.frame_id = "base_link_frd"
-    m.step = a.step
+    m = _stepped(AeroLoads, a.t, a.step, "base_link_frd")
     m.force_body_frd_n = _a(a.force_body)
     m.moment_body_frd_nm = _a(a.moment_body)
     m.mach, m.alpha_rad, m.beta_rad = c.mach, c.alpha, c.beta
@@ -116,10 +116,7 @@ def aero_from_msg(m: AeroLoads, dt: float) -> AeroOutput:
 
 
 def recovery_to_msg(r: RecoveryOutput) -> RecoveryLoads:
-    m = RecoveryLoads()
-    m.header.stamp = stamp(r.t)
-    m.header.frame_id = "base_link_frd"
-    m.step = r.step
+    m = _stepped(RecoveryLoads, r.t, r.step, "base_link_frd")
     m.force_body_frd_n = _a(r.force_body)
     m.drag_area_m2, m.drag_area_rate_m2ps, m.drag_area_max_m2 = (
         r.chute.drag_area, r.chute.drag_area_rate, r.chute.drag_area_max)

@@ -1,0 +1,57 @@
+"""The MCAP writer against rosbag2's conventions and the independent rosbags reader; crash recovery."""
+from pathlib import Path
+
+from rosbags.highlevel import AnyReader
+
+from rocket_bringup.mcap_io import BagWriter, full_text, is_complete, recover, stamp_ns
+
+
+def _imu_bytes(t_ns):
+    from rclpy.serialization import serialize_message
+    from sensor_msgs.msg import Imu
+    m = Imu()
+    m.header.stamp.sec, m.header.stamp.nanosec = divmod(t_ns, 1_000_000_000)
+    m.linear_acceleration.z = 9.80665
+    return serialize_message(m)
+
+
+def test_full_text_of_imu_lists_dependencies_alphabetically():
+    text = full_text("sensor_msgs/msg/Imu")
+    order = [line[5:] for line in text.splitlines() if line.startswith("MSG: ")]
+    # rosbag2 LocalMessageDefinitionSource: depth first, each once, alphabetical per file
+    assert order == ["geometry_msgs/Quaternion", "geometry_msgs/Vector3", "std_msgs/Header", "builtin_interfaces/Time"]
+    assert text.count("=" * 80) == 4
+
+
+def test_writer_output_reads_back_with_rosbags_and_log_time_is_the_stamp(tmp_path):
+    w = BagWriter(tmp_path, "t")
+    from rocket_core.ros.qos import profile, qos_yaml
+    w.add_topic("/imu/data", "sensor_msgs/msg/Imu", qos_yaml(profile("sensor")))
+    for k in range(50):
+        w.write("/imu/data", _imu_bytes(k * 10_000_000))
+    w.close()
+    assert is_complete(w.path) and (tmp_path / "metadata.yaml").is_file()
+    with AnyReader([w.path]) as r:
+        rows = [(ts, r.deserialize(raw, c.msgtype)) for c, ts, raw in r.messages()]
+        assert r.connections[0].ext.offered_qos_profiles[0].depth == 100
+    assert len(rows) == 50
+    assert rows[7][0] == 70_000_000 and rows[7][1].linear_acceleration.z == 9.80665
+    assert stamp_ns(_imu_bytes(1_234_000_000)) == 1_234_000_000
+
+
+def test_truncated_file_is_recovered_up_to_the_damage(tmp_path):
+    w = BagWriter(tmp_path, "t", chunk_size=4096)
+    from rocket_core.ros.qos import profile, qos_yaml
+    w.add_topic("/imu/data", "sensor_msgs/msg/Imu", qos_yaml(profile("sensor")))
+    for k in range(2000):
+        w.write("/imu/data", _imu_bytes(k * 10_000_000))
+    w._f.flush()
+    # the writer is killed: no summary, no footer, the tail of the last chunk cut
+    data = Path(w.path).read_bytes()
+    Path(w.path).write_bytes(data[: len(data) - 100])
+    assert not is_complete(w.path)
+    kept = recover(w.path)
+    assert is_complete(w.path)
+    with AnyReader([w.path]) as r:
+        n = sum(1 for _ in r.messages())
+    assert n == kept and 1500 < kept < 2000
