@@ -144,7 +144,7 @@ def spin_node(factory) -> int:
         prof = None
         if os.environ.get("ROCKET_TWIN_PROFILE_DIR"):
             import cProfile
-            prof = cProfile.Profile()
+            prof = cProfile.Profile(time.thread_time)
             prof.enable()
         while rclpy.ok() and node.exit_code is None:
             executor.spin_once(timeout_sec=0.1)
@@ -161,7 +161,8 @@ def spin_node(factory) -> int:
         if node is not None:
             import resource
             ru = resource.getrusage(resource.RUSAGE_SELF)
-            node.get_logger().info(f"cpu user {ru.ru_utime:.2f} s sys {ru.ru_stime:.2f} s")
+            node.get_logger().info(f"cpu user {ru.ru_utime:.2f} s sys {ru.ru_stime:.2f} s "
+                                   f"(main thread {time.thread_time():.2f} s)")
             shutdown = getattr(node, "on_shutdown", None)
             if shutdown is not None:
                 shutdown()
