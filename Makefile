@@ -5,7 +5,7 @@ PY    := $(VENV)/bin/python
 WS    := ros2_ws
 STAMP := $(VENV)/.setup-done
 BUILD := $(WS)/install/.build-stamp
-SRCS  := $(shell find $(WS)/src -type f \( -name '*.py' -o -name '*.msg' -o -name '*.xml' -o -name '*.txt' -o -name '*.cfg' -o -name '*.yaml' -o -name '*.eng' -o -name '*.rse' \) 2>/dev/null)
+SRCS  := $(shell find $(WS)/src -type f \( -name '*.py' -o -name '*.msg' -o -name '*.xml' -o -name '*.txt' -o -name '*.cfg' -o -name '*.yaml' -o -name '*.eng' -o -name '*.rse' -o -name '*.csv' \) 2>/dev/null)
 ENVSH := source $(VENV)/bin/activate && export AMENT_PREFIX_PATH=$(CURDIR)/$(VENV) CMAKE_PREFIX_PATH=$(CURDIR)/$(VENV)
 RUNSH := source $(VENV)/bin/activate && source $(WS)/install/setup.sh
 CONFIG ?= $(WS)/src/rocket_bringup/config/ad_astra_ii.yaml

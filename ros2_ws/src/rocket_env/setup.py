@@ -6,6 +6,7 @@ setup(
     name=package_name,
     version='0.1.0',
     packages=find_packages(exclude=['test']),
+    package_data={'rocket_env': ['data/mil_hdbk_310/*.csv', 'data/mil_hdbk_310/*.md']},
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/rocket_env']),
         ('share/rocket_env', ['package.xml']),

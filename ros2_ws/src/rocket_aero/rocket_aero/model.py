@@ -65,8 +65,8 @@ class AeroModel:
     def step(self, state, env) -> AeroOutput:
         """Loads at the published state of step k."""
         v_air_ned = tuple(a - b for a, b in zip(state.velocity_ned, env.wind_ned))
-        va = frames.rotate_t(frames.quat_to_dcm(state.q_body_to_ned), v_air_ned)
-        f, m, c, speed, q = self.evaluate(va, state.omega_body, state.mass, state.thrust, env)
+        va = env.air_body(frames.rotate_t(frames.quat_to_dcm(state.q_body_to_ned), v_air_ned))
+        f, m, c, speed, q = self.evaluate(va, env.air_rates(state.omega_body), state.mass, state.thrust, env)
         if c.mach_clamped:
             self.clamped_steps += 1
         return AeroOutput(state.t, state.step, f, m, speed, q, c)

@@ -25,9 +25,21 @@ earth:
   rotation: true
 
 environment:
-  atmosphere: us76
+  atmosphere: us76               # or mil_hdbk_310 (see mil_hdbk_310 below)
+  mil_hdbk_310: {extreme: high_temperature, frequency_percent: 1, extreme_altitude_km: 10}
   wind:
     model: none                  # nominal flight: no wind (Section 3.7 comparison)
+    # constant / power_law / logarithmic: speed_mps at reference_height_m, from_direction_deg (FROM, cw from N)
+  gust:                          # 1-cosine gust, eq. 9 (Simulink Discrete Wind Gust defaults)
+    enabled: false
+    start_time_s: 5.0
+    length_m: [120.0, 120.0, 80.0]
+    amplitude_mps: [3.5, 3.5, 3.0]
+  turbulence:                    # von Karman, eqs 10-15, MIL-HDBK-1797 scales and intensities
+    enabled: false               # --set environment.turbulence.enabled=true for the moderate case
+    probability_of_exceedance: 0.001   # moderate
+    wind_at_20ft_mps: 15.432     # moderate, 30 kt (JSBSim / MIL-F-8785C convention)
+    angular_rates: true          # span b = fin tip-to-tip span unless span_m is given
 
 vehicle:
   name: Ad Astra II

@@ -26,6 +26,23 @@ def default_config() -> Path:
         return Path("ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml")
 
 
+def _derived(cfg_path: Path, sets: list):
+    """A derived config with --set overrides, written beside the runs (YAML values)."""
+    import tempfile
+
+    import yaml
+    from rocket_core.config_tools import derived_config
+    over = {}
+    for item in sets:
+        if "=" not in item:
+            print(f"--set {item!r}: expected KEY=VALUE, e.g. environment.turbulence.enabled=true", file=sys.stderr)
+            return None
+        k, v = item.split("=", 1)
+        over[k.strip()] = yaml.safe_load(v)
+    out = Path(tempfile.mkdtemp(prefix="rocket-twin-")) / Path(cfg_path).name
+    return derived_config(cfg_path, out, over)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="rocket-twin", description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -34,6 +51,8 @@ def main(argv=None) -> int:
         p.add_argument("--config", type=Path, default=None, help="mission YAML (default: the Ad Astra II)")
         if name in ("run", "fly"):
             p.add_argument("--name", default=None, help="run name (default: mission.name)")
+            p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                           help="override a config field, e.g. --set environment.turbulence.enabled=true")
             p.add_argument("--runs-dir", default=None, help="parent folder of runs/<name>/ (default: recorder.output_dir)")
         if name == "run":
             p.add_argument("--domain-id", type=int, default=None)
@@ -49,6 +68,10 @@ def main(argv=None) -> int:
     from rocket_core.config import ConfigError, load_config
     from rocket_core.results import format_summary, summarize
     cfg_path = getattr(args, "config", None) or default_config()
+    if getattr(args, "set", None):
+        cfg_path = _derived(cfg_path, args.set)
+        if cfg_path is None:
+            return 2
     if args.cmd == "run":
         from .launcher import main_run
         return main_run(cfg_path, args.name, args.runs_dir, args.domain_id)
@@ -83,6 +106,8 @@ def main(argv=None) -> int:
     out = Path(args.runs_dir or cfg.recorder.output_dir) / (args.name or cfg.mission.name + f"_inprocess_{args.mode}")
     out.mkdir(parents=True, exist_ok=True)
     (out / "summary.json").write_text(s.to_json())
+    from .plots import plot_flight
+    plot_flight(res, out, cfg.mission.name)
     print(format_summary(s, f"In-process flight ({args.mode}) -> {out / 'summary.json'}"))
     return 0
 

@@ -6,6 +6,8 @@ co-simulation error: environment, aero and parachute are evaluated at every RK4 
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 from rocket_aero.model import AeroModel
 from rocket_core import frames
 from rocket_core.loadmodel import parachute_force
@@ -29,19 +31,26 @@ class Models:
 
 
 class Monolithic:
-    """Loads evaluated from the models at every RK4 stage (the co-simulation reference)."""
+    """Loads evaluated from the models at every RK4 stage (the co-simulation reference).
 
-    def __init__(self, models, chute):
+    Atmosphere, mean wind, aero and parachute drag are evaluated at the stage; the
+    stochastic parts (gust, turbulence) are the exchange step's, as in the graph.
+    """
+
+    def __init__(self, models, chute, env_k):
         self.m = models
         self.chute = chute
+        self.env_k = env_k
         self.h0 = models.cfg.launch.altitude_m
 
     def __call__(self, t, y, c_be, mp):
         lat, lon, h = frames.ecef_to_geodetic(y[0], y[1], y[2])
-        env = self.m.environment.sample(t, 0, h, h - self.h0)
+        k = self.env_k
+        env = replace(self.m.environment.sample(t, 0, h, h - self.h0), gust_body=k.gust_body,
+                      turbulence_body=k.turbulence_body, turbulence_rates=k.turbulence_rates)
         wind = frames.rotate(frames.dcm_ned_to_ecef(lat, lon), env.wind_ned)
-        va = frames.rotate_t(c_be, (y[3] - wind[0], y[4] - wind[1], y[5] - wind[2]))
-        f, m, _, _, _ = self.m.aero.evaluate(va, y[10:13], mp.mass, self.m.dynamics.thrust(t), env)
+        va = env.air_body(frames.rotate_t(c_be, (y[3] - wind[0], y[4] - wind[1], y[5] - wind[2])))
+        f, m, _, _, _ = self.m.aero.evaluate(va, env.air_rates(y[10:13]), mp.mass, self.m.dynamics.thrust(t), env)
         p = parachute_force(self.chute, t, va, env.density)
         return (f[0] + p[0], f[1] + p[1], f[2] + p[2]), m
 
@@ -79,6 +88,6 @@ def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | No
             on_step(s.step, vs, env, aero, rec, sens, events)
         if dyn.finished(s):
             break
-        loads = Monolithic(m, rec.chute) if mode == "monolithic" else None
+        loads = Monolithic(m, rec.chute, env) if mode == "monolithic" else None
         s, pending = dyn.advance(s, aero, rec, env, loads=loads)   # 7
     return rec_rows.result(final_state=s.y, seed=cfg.mission.seed, config_name=cfg.mission.name)

@@ -205,6 +205,8 @@ def main_run(config_path, name=None, runs_dir=None, domain_id=None) -> int:
             return res.code
         s = summarize(flight)
         (res.run_dir / "summary.json").write_text(s.to_json())
+        from .plots import plot_flight
+        plot_flight(flight, res.run_dir, res.run_dir.name)
         print(format_summary(s, f"Summary of {res.run_dir} ({'complete' if res.code == 0 else 'partial'})"))
         print(f"MCAP: {res.mcap}   summary: {res.run_dir / 'summary.json'}   wall time {res.wall_s:.1f} s")
     return res.code

@@ -116,9 +116,10 @@ def summarize(res: FlightResult) -> Summary:
     if not math.isnan(td) and len(res.t) >= 2:
         lat_td = float(np.interp(td, res.t[-2:], res.latitude_deg[-2:]))
         lon_td = float(np.interp(td, res.t[-2:], res.longitude_deg[-2:]))
-    flying = res.t <= (td if not math.isnan(td) else res.t[-1])
+    t_rail = _nan_to(_event(res, "rail_exit"), 0.0)     # incidence on the pad is meaningless
+    flying = (res.t <= (td if not math.isnan(td) else res.t[-1])) & (res.t >= t_rail)
     t_apo = float(res.t[i])
-    ascent = (res.t <= t_apo) & (res.t >= _nan_to(_event(res, "rail_exit"), 0.0))
+    ascent = (res.t <= t_apo) & (res.t >= t_rail)
     return Summary(
         apogee_m=float(h[i]), apogee_time_s=float(res.t[i]),
         max_speed_mps=float(np.max(res.speed_mps)), max_mach=float(np.max(res.mach)),

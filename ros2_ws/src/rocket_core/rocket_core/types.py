@@ -51,6 +51,21 @@ class EnvironmentSample:
     viscosity: float
     geopotential_altitude: float
     wind_ned: tuple
+    gust_body: tuple = (0.0, 0.0, 0.0)
+    turbulence_body: tuple = (0.0, 0.0, 0.0)
+    turbulence_rates: tuple = (0.0, 0.0, 0.0)
+    turbulence_sigma: tuple = (0.0, 0.0, 0.0)
+    turbulence_length: tuple = (0.0, 0.0, 0.0)
+
+    def air_body(self, v_mean_air_body) -> tuple:
+        """Air-relative velocity in body axes: mean-wind-relative velocity minus gust and turbulence."""
+        g, u = self.gust_body, self.turbulence_body
+        return (v_mean_air_body[0] - g[0] - u[0], v_mean_air_body[1] - g[1] - u[1], v_mean_air_body[2] - g[2] - u[2])
+
+    def air_rates(self, omega_body) -> tuple:
+        """Body rates relative to the turbulent air (for the damping terms)."""
+        r = self.turbulence_rates
+        return (omega_body[0] - r[0], omega_body[1] - r[1], omega_body[2] - r[2])
 
 
 @dataclass(frozen=True)

@@ -48,14 +48,18 @@ class HeldCoefficients:
         self.c = aero.coefficients if aero is not None else None
         self.chute = rec.chute if rec is not None else None
         self.rho = env.density if env is not None else 0.0
+        self.env = env
         self.wind = wind_ecef
 
     def __call__(self, t, y, c_be, mp):
         vax, vay, vaz = y[3] - self.wind[0], y[4] - self.wind[1], y[5] - self.wind[2]
         va = frames.rotate_t(c_be, (vax, vay, vaz))
+        w = y[10:13]
+        if self.env is not None:          # gust and turbulence held in body axes over the step
+            va, w = self.env.air_body(va), self.env.air_rates(w)
         fx = fy = fz = mx = my = mz = 0.0
         if self.c is not None:
-            (fx, fy, fz), (mx, my, mz) = aero_loads(self.c, va, y[10:13], self.rho)
+            (fx, fy, fz), (mx, my, mz) = aero_loads(self.c, va, w, self.rho)
         if self.chute is not None:
             px, py, pz = parachute_force(self.chute, t, va, self.rho)
             fx, fy, fz = fx + px, fy + py, fz + pz

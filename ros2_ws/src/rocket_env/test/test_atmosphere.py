@@ -50,3 +50,25 @@ def test_wind_from_north_blows_south():
     assert (n, e, d) == pytest.approx((-10.0, 0.0, 0.0))
     n, e, d = from_direction_to_ned(5.0, 270.0)      # from the west: air moves east
     assert (n, e) == pytest.approx((0.0, 5.0), abs=1e-12)
+
+
+def test_mil_hdbk_310_reproduces_the_mathworks_example():
+    # atmosnonstd(1000,'Profile','High density','1%',5): T 248.1455 K, rho 1.2620, p 8.9893e4 Pa, a 315.79 m/s
+    from rocket_env.mil_hdbk_310 import MilHdbk310, geopotential_to_geometric
+    a = MilHdbk310("high_density", 1, 5).at(geopotential_to_geometric(1000.0))
+    assert a.temperature == pytest.approx(248.1455, abs=5e-5)
+    assert a.density == pytest.approx(1.2620, abs=5e-5)
+    assert a.pressure == pytest.approx(8.9893e4, abs=5.0)
+    assert a.speed_of_sound == pytest.approx(315.79, abs=0.005)
+
+
+def test_mil_hdbk_310_table_rows_and_log_density_between_them():
+    from rocket_env.mil_hdbk_310 import MilHdbk310
+    hot = MilHdbk310("high_temperature", 1, 10)
+    assert hot.at(10000.0).temperature == pytest.approx(245.985)       # HT10 row at 10 km (physics-notes 4.2)
+    assert hot.at(10000.0).density == pytest.approx(0.411)
+    mid = hot.at(11000.0).density
+    assert mid == pytest.approx(math.sqrt(0.411 * 0.3315), rel=1e-12)  # geometric mean halfway
+    assert hot.at(90000.0).temperature == hot.at(80000.0).temperature   # held above 80 km
+    with pytest.raises(ValueError, match="accepted 1 or 10"):
+        MilHdbk310("high_temperature", 5, 10)

@@ -80,7 +80,8 @@ class RecoveryModel:
         if flying and math.isnan(rs.apogee_t) and descending and state.thrust == 0.0:
             rs = replace(rs, apogee_t=t)
         v_air_ned = tuple(a - b for a, b in zip(state.velocity_ned, env.wind_ned))
-        airspeed = math.sqrt(sum(c * c for c in v_air_ned))
+        va = env.air_body(frames.rotate_t(frames.quat_to_dcm(state.q_body_to_ned), v_air_ned))
+        airspeed = math.sqrt(sum(c * c for c in va))
         trig, opn, v0 = list(rs.trigger_t), list(rs.open_t), list(rs.v0)
         for i, c in enumerate(self.canopies):
             if c is None or not math.isnan(opn[i]):
@@ -104,7 +105,6 @@ class RecoveryModel:
             cds, rate, cmax = cds + a, rate + da, cmax + c.cds0
             fills[i] = c.fill_fraction(opn[i], v0[i], t)
         chute = ParachuteLoad(t, cds, rate, cmax)
-        va = frames.rotate_t(frames.quat_to_dcm(state.q_body_to_ned), v_air_ned)
         force = parachute_force(chute, t, va, env.density)
         out = RecoveryOutput(t, state.step, force, chute, not math.isnan(opn[0]), not math.isnan(opn[1]),
                              fills[0], fills[1])

@@ -80,13 +80,20 @@ def env_to_msg(e: EnvironmentSample) -> Environment:
     m.speed_of_sound_mps, m.dynamic_viscosity_pas = e.speed_of_sound, e.viscosity
     m.geopotential_altitude_m = e.geopotential_altitude
     m.wind_ned_mps = _a(e.wind_ned)
+    m.gust_body_mps = _a(e.gust_body)
+    m.turbulence_body_mps = _a(e.turbulence_body)
+    m.turbulence_rates_body_radps = _a(e.turbulence_rates)
+    m.turbulence_sigma_mps = _a(e.turbulence_sigma)
+    m.turbulence_length_m = _a(e.turbulence_length)
     return m
 
 
 def env_from_msg(m: Environment, dt: float) -> EnvironmentSample:
     return EnvironmentSample(m.step * dt, m.step, m.temperature_k, m.pressure_pa, m.density_kgpm3,
                              m.speed_of_sound_mps, m.dynamic_viscosity_pas, m.geopotential_altitude_m,
-                             _t(m.wind_ned_mps))
+                             _t(m.wind_ned_mps), _t(m.gust_body_mps), _t(m.turbulence_body_mps),
+                             _t(m.turbulence_rates_body_radps), _t(m.turbulence_sigma_mps),
+                             _t(m.turbulence_length_m))
 
 
 _COEF = ("ca", "cn", "cy", "cm", "cn_yaw", "cl_roll", "dca_dalpha", "dca_dbeta", "dcn_dalpha", "dcm_dalpha",
