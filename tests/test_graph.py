@@ -92,7 +92,9 @@ def test_graph_equals_in_process_runner(nominal, default_cfg):
 
 def test_same_seed_gives_identical_payloads(tmp_path):
     cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
-                         tmp_path / "short.yaml", {"mission.max_time_s": 12.0, "mission.name": "det"})
+                         tmp_path / "short.yaml", {"mission.max_time_s": 12.0, "mission.name": "det",
+                                                   "environment.turbulence.enabled": True,
+                                                   "environment.gust.enabled": True})
     runs = []
     for i in range(2):
         res = run_graph(cfg, name=f"det{i}", runs_dir=str(tmp_path / "runs"), domain_id=161 + i)
@@ -104,6 +106,17 @@ def test_same_seed_gives_identical_payloads(tmp_path):
         b = sorted(runs[1][topic])
         assert a == b, f"{topic} differs between two runs with the same seed"
     assert len(runs[0]["/imu/data"]) == 1201
+    # the stochastic environment (turbulence, gust) is part of the payloads compared above, and
+    # equals the in-process runner's: it depends on the seed and the trajectory, not on timing
+    from rclpy.serialization import deserialize_message
+    from rocket_msgs.msg import Environment
+    graph_env = [deserialize_message(raw, Environment) for _, raw in sorted(runs[0]["/rocket/environment"])]
+    ref = []
+    run_inprocess(load_config(cfg), on_step=lambda k, vs, env, *rest: ref.append(env))
+    assert len(ref) == len(graph_env)
+    assert any(abs(e.turbulence_body[0]) > 0 for e in ref) and any(e.gust_body[2] > 0 for e in ref)
+    for g, r in zip(graph_env, ref):
+        assert tuple(g.turbulence_body_mps) == r.turbulence_body and tuple(g.gust_body_mps) == r.gust_body
 
 
 # ---------------------------------------------------------------------------- faults
