@@ -1,10 +1,12 @@
-"""U.S. Standard Atmosphere 1976, layer model from -5 km to 86 km geometric.
+"""U.S. Standard Atmosphere 1976 from -5 km to 1000 km geometric.
 
-Constants and layers from NOAA-S/T 76-1562 (physics-notes 3.1). Above 86 km the model
-continues isothermally at the 86 km temperature (a documented extension; the upper
-model of the 1976 standard is not implemented here). Below -5 km a ``ValueError`` is
-raised. Hand-written scalar code for the per-step call (ambiance is ~100x slower per
-scalar call and stops at 81 km, physics-notes 3.3); ``us76_array`` vectorises it.
+Constants and layers from NOAA-S/T 76-1562 (physics-notes 3.1): the layer model to 86 km
+(molecular-scale temperature, hydrostatic pressure) and above 86 km the standard's upper
+model (``upper_atmosphere``: kinetic temperature, six species' number densities). Above
+1000 km pressure and density continue with the 1000 km scale height (documented extension);
+below -5 km a ``ValueError`` is raised; never NaN. Hand-written scalar code for the per-step
+call (ambiance is ~100x slower per scalar call and stops at 81 km, physics-notes 3.3);
+``us76_array`` vectorises it.
 """
 from __future__ import annotations
 
@@ -59,10 +61,16 @@ def geopotential(z: float) -> float:
 
 
 def us76(z: float) -> AtmosphereState:
-    """US76 at geometric altitude z [m], -5000 <= z (isothermal above 86 km)."""
+    """US76 at geometric altitude z [m], z >= -5000 (the upper model above 86 km)."""
     if not (z >= Z_MIN):
         raise ValueError(f"US76: altitude {z!r} m is below the model's lower limit {Z_MIN} m")
     h = geopotential(z)
+    if z > Z_MAX_LAYERS:
+        from .upper_atmosphere import upper
+        t, p, rho, m = upper().at(z)
+        a = math.sqrt(GAMMA * R_STAR / m * t)
+        mu = SUTHERLAND_BETA * t ** 1.5 / (t + SUTHERLAND_S)   # Sutherland extrapolated: indicative only
+        return AtmosphereState(t, p, rho, a, mu, h)
     if h >= _H[7]:
         t = _T[7]
         p = _P[7] * math.exp(-GMR * (h - _H[7]) / t)

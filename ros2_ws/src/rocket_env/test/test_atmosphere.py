@@ -40,9 +40,30 @@ def test_us76_sea_level_sound_speed_and_viscosity():
 def test_us76_refuses_below_minus_5_km_and_never_returns_nan():
     with pytest.raises(ValueError, match="below the model's lower limit"):
         us76(-5001.0)
-    for z in (86000.0, 120000.0, 500000.0):
+    for z in (86000.0, 86001.0, 120000.0, 500000.0, 1.0e6, 1.5e6):
         a = us76(z)
-        assert all(math.isfinite(v) and v > 0 for v in (a.temperature, a.pressure, a.density))
+        assert all(math.isfinite(v) and v > 0 for v in (a.temperature, a.pressure, a.density, a.speed_of_sound))
+
+
+# US76 Table I above 86 km (physics-notes 3.4): z [km], T [K], p [Pa], rho [kg/m^3]
+TABLE_UPPER = [(100, 195.08, 3.2011e-2, 5.604e-7), (150, 634.39, 4.5422e-4, 2.076e-9),
+               (200, 854.56, 8.4736e-5, 2.541e-10), (300, 976.01, 8.7704e-6, 1.916e-11),
+               (500, 999.24, 3.0236e-7, 5.215e-13), (1000, 1000.00, 7.5138e-9, 3.561e-15)]
+
+
+@pytest.mark.parametrize("zk,t,p,rho", TABLE_UPPER)
+def test_us76_upper_atmosphere_within_2_percent_of_table_i(zk, t, p, rho):
+    a = us76(zk * 1000.0)
+    assert a.temperature == pytest.approx(t, rel=0.02)
+    assert a.pressure == pytest.approx(p, rel=0.02)
+    assert a.density == pytest.approx(rho, rel=0.02)
+
+
+def test_us76_is_continuous_at_86_km():
+    lo, hi = us76(85999.9), us76(86000.1)
+    assert hi.pressure == pytest.approx(lo.pressure, rel=1e-4)
+    assert hi.density == pytest.approx(lo.density, rel=1e-3)
+    assert abs(hi.temperature - lo.temperature) < 0.1     # molecular-scale (below) vs kinetic (above)
 
 
 def test_wind_from_north_blows_south():

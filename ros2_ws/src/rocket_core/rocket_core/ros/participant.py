@@ -28,6 +28,7 @@ from . import conversions as cv
 from .qos import topic_profile
 
 EXIT_OK, EXIT_CONFIG, EXIT_TIMEOUT, EXIT_ERROR = 0, 2, 3, 1
+BACKSTOP_MARGIN_S = 3.0
 
 
 def load_node_config(node: Node):
@@ -104,7 +105,9 @@ class Participant(Node):
                 self.last_input = time.monotonic()
             return
         silent = time.monotonic() - self.last_input
-        limit = self.timeout if self.started else max(self.timeout, 60.0)
+        # dynamics is the protocol's authority: it names the silent node after `timeout` and
+        # publishes ABORTED; this backstop only fires if dynamics itself is gone or hung
+        limit = self.timeout + BACKSTOP_MARGIN_S if self.started else max(self.timeout, 60.0)
         if silent > limit:
             waiting = [k for k in self.inputs]
             text = ", ".join(f"{TOPICS[k].name} from {producer_of(k)}" for k in waiting)
