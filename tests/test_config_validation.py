@@ -81,3 +81,13 @@ def test_cli_refuses_before_starting_any_node(tmp_path, default_config_path):
     assert r.returncode == 2
     assert "impossible for 4.4 kg" in r.stderr and "Traceback" not in r.stderr
     assert not (tmp_path / "runs").exists()       # nothing started, nothing written
+
+
+def test_bad_sounding_file_is_refused_at_load_naming_line_and_field(tmp_path, default_config_path):
+    snd = tmp_path / "sonde.txt"
+    snd.write_text("HGHT DRCT SKNT\n220 270 10\n1030 280\n")
+    d = base(default_config_path)
+    d["environment"]["sounding_file"] = str(snd)
+    d["environment"]["wind"] = {"model": "sounding"}
+    msg = refuse(d, default_config_path)
+    assert "environment.sounding_file:" in msg and "sonde.txt:3: expected 3 fields" in msg

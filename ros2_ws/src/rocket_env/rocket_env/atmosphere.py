@@ -91,8 +91,29 @@ def us76(z: float) -> AtmosphereState:
 
 
 def us76_array(z) -> dict:
-    """Vectorised :func:`us76` over an array of altitudes [m] -> dict of arrays."""
+    """Vectorised :func:`us76` over an array of altitudes [m] -> dict of arrays (numpy, no loop)."""
     z = np.asarray(z, dtype=float)
-    out = [us76(float(v)) for v in z.ravel()]
-    return {k: np.array([getattr(o, k) for o in out]).reshape(z.shape)
-            for k in ("temperature", "pressure", "density", "speed_of_sound", "viscosity")}
+    if np.any(~(z >= Z_MIN)):
+        raise ValueError(f"US76: altitudes below the model's lower limit {Z_MIN} m (or NaN) in the input")
+    h = R0 * z / (R0 + z)
+    lo = z <= Z_MAX_LAYERS
+    hb = np.array(_H)
+    i = np.clip(np.searchsorted(hb, h, side="right") - 1, 0, 6)
+    lb, tb, pb = np.array(_L)[i], np.array(_T)[i], np.array(_P)[i]
+    t = tb + lb * (h - hb[i])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        p = np.where(lb == 0.0, pb * np.exp(-GMR * (h - hb[i]) / tb), pb * (tb / t) ** (GMR / np.where(lb == 0, 1, lb)))
+    m = np.full_like(z, M0)
+    if np.any(~lo):
+        from .upper_atmosphere import upper
+        u = upper()
+        zu = np.minimum(z[~lo], u.z[-1])
+        t[~lo] = np.interp(zu, u.z, u.t)
+        p[~lo] = np.exp(np.interp(zu, u.z, u.lp) - np.maximum(z[~lo] - u.z[-1], 0.0) / u.hp_top)
+        m[~lo] = np.interp(zu, u.z, u.m)
+    rho = np.where(lo, p / (R_AIR * t), 0.0)
+    if np.any(~lo):
+        rho[~lo] = np.exp(np.interp(zu, u.z, u.lr) - np.maximum(z[~lo] - u.z[-1], 0.0) / u.hr_top)
+    return {"temperature": t, "pressure": p, "density": rho,
+            "speed_of_sound": np.sqrt(GAMMA * R_STAR / m * t),
+            "viscosity": SUTHERLAND_BETA * t ** 1.5 / (t + SUTHERLAND_S)}

@@ -1,6 +1,7 @@
 """US76 against the official Table I rows (physics-notes 3.2) and the wind conventions."""
 import math
 
+import numpy as np
 import pytest
 
 from rocket_env.atmosphere import us76
@@ -64,6 +65,16 @@ def test_us76_is_continuous_at_86_km():
     assert hi.pressure == pytest.approx(lo.pressure, rel=1e-4)
     assert hi.density == pytest.approx(lo.density, rel=1e-3)
     assert abs(hi.temperature - lo.temperature) < 0.1     # molecular-scale (below) vs kinetic (above)
+
+
+def test_us76_array_equals_the_scalar_model():
+    from rocket_env.atmosphere import us76_array
+    z = np.concatenate([np.linspace(-5000.0, 86000.0, 301), np.linspace(86500.0, 1.2e6, 101)])
+    arr = us76_array(z)
+    for k, zz in enumerate(z):
+        a = us76(float(zz))
+        for name in ("temperature", "pressure", "density", "speed_of_sound", "viscosity"):
+            assert arr[name][k] == pytest.approx(getattr(a, name), rel=2e-6), (name, zz)
 
 
 def test_wind_from_north_blows_south():
