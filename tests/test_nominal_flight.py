@@ -48,3 +48,12 @@ def test_descent_rates_follow_the_canopy_sizing(nominal, default_cfg):
         rho = us76(r.height_agl_m[i] + default_cfg.launch.altitude_m).density
         v_terminal = math.sqrt(2 * dry * g / (rho * cds))
         assert r.speed_mps[i] == pytest.approx(v_terminal, rel=0.03)
+
+
+def test_static_margin_positive_over_the_powered_flight(nominal, default_cfg):
+    from rocket_aero.plots import cp_and_margin
+    from rocket_bringup.inprocess import Models
+    db = Models(default_cfg).aero.db
+    burn = nominal.thrust_n > 0
+    margins = [cp_and_margin(db, m, w)[1] for m, w in zip(nominal.mach[burn], nominal.mass_kg[burn])]
+    assert len(margins) > 600 and min(margins) > 1.0     # calibres; > 0 is the stability condition

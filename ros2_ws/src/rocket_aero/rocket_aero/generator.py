@@ -215,7 +215,9 @@ class Generator:
         """Zero-incidence drag coefficient on A_ref."""
         o, f, a_ref = self.out, self.fins, self.a_ref
         L = o.length
-        speed = m * SEA_LEVEL["a"]
+        # Reynolds number at the sea-level state for this Mach; the Mach-0 row (pad, slow
+        # descent) takes the Reynolds number of Mach 0.05 (17 m/s) rather than Re = 0
+        speed = max(m, 0.05) * SEA_LEVEL["a"]
         re = SEA_LEVEL["rho"] * speed * L / SEA_LEVEL["mu"]
         cf = skin_friction(re, m, self.cfg.aero.surface_roughness_m / L)
         x = np.linspace(0.0, L, 4001)
@@ -314,7 +316,7 @@ class Generator:
                 cmq, _ = self.damping(m, xcg)
                 t["cmq"][k, i] = cmq
                 t["cnr"][k, i] = cmq
-        return AeroDatabase(self.a_ref, self.d, mach, inc, masses, cgs, t)
+        return AeroDatabase.from_grid(self.a_ref, self.d, mach, inc, masses, cgs, t, source="generated")
 
 
 def _props_with_propellant(mm, mp):

@@ -12,11 +12,14 @@ from .generator import Generator
 
 
 def build_database(cfg, mass_model):
-    """The database the config names ('generated' runs the semi-empirical generator)."""
+    """The database the config names ('generated' runs the semi-empirical generator),
+    with each file of ``aero.override_files`` replacing the coefficients it holds."""
+    from .dbfile import apply_overrides, load_database
     if cfg.aero.database != "generated":
-        from .dbfile import load_database
-        return load_database(cfg.resolve(cfg.aero.database))
-    return Generator(cfg, mass_model).build()
+        db = load_database(cfg.resolve(cfg.aero.database))
+    else:
+        db = Generator(cfg, mass_model).build()
+    return apply_overrides(db, [cfg.resolve(p) for p in cfg.aero.override_files])
 
 
 class AeroModel:
@@ -57,7 +60,7 @@ class AeroModel:
     def evaluate(self, v_air_body, omega_body, mass, thrust, env):
         """(force, moment, coefficients, airspeed, q) for an air-relative velocity in body FRD."""
         speed, alpha, beta = incidence(v_air_body)
-        mach = speed / env.speed_of_sound
+        mach = speed / env.speed_of_sound if env.speed_of_sound > 0 else 0.0
         c = self.coefficients(mach, alpha, beta, mass, thrust > 0.0)
         f, m = aero_loads(c, v_air_body, omega_body, env.density)
         return f, m, c, speed, 0.5 * env.density * speed * speed

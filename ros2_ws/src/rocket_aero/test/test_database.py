@@ -12,7 +12,7 @@ def make_db(fn3, fn2):
     inc = np.radians([0.0, 1.2, 2.4, 4.0])
     mass = np.array([22.0, 28.0, 33.5])
     t = {}
-    for k, (axes, _) in TABLES.items():
+    for k, (axes, _, _) in TABLES.items():
         if axes == ("mach", "incidence"):
             t[k] = np.array([[fn2(m, a) for a in inc] for m in mach])
         elif axes == ("mass", "mach", "incidence"):
@@ -21,7 +21,7 @@ def make_db(fn3, fn2):
             t[k] = np.array([[w + m for m in mach] for w in mass])
         else:
             t[k] = np.array([2.0 * m for m in mach])
-    return AeroDatabase(0.0135, 0.131, mach, inc, mass, np.linspace(2.1, 1.9, 3), t)
+    return AeroDatabase.from_grid(0.0135, 0.131, mach, inc, mass, np.linspace(2.1, 1.9, 3), t)
 
 
 def bilinear(m, a):
@@ -70,14 +70,19 @@ def test_mach_beyond_the_table_clamps_and_says_so():
 
 def test_malformed_tables_are_refused_naming_coefficient_and_axis():
     db = make_db(trilinear, bilinear)
-    bad = dict(db.tables)
-    bad["cn"] = bad["cn"].copy()
+    grid = (db.s_ref, db.d_ref)
+    mach = db.tables["cn"].axes["mach"]
+    inc = db.tables["cn"].axes["incidence"]
+    mass = db.tables["cm"].axes["mass"]
+    raw = {k: t.data for k, t in db.tables.items()}
+    bad = dict(raw)
+    bad["cn"] = raw["cn"].copy()
     bad["cn"][1, 1] = float("nan")
-    with pytest.raises(AeroDatabaseError, match="coefficient 'cn' holds a non-finite value"):
-        AeroDatabase(db.s_ref, db.d_ref, db.mach, db.incidence, db.mass, db.cg, bad)
-    with pytest.raises(AeroDatabaseError, match="axis 'mach' must increase strictly"):
-        AeroDatabase(db.s_ref, db.d_ref, db.mach[::-1], db.incidence, db.mass, db.cg, db.tables)
-    bad = dict(db.tables)
-    bad["cm"] = bad["cm"][:, :2, :]
-    with pytest.raises(AeroDatabaseError, match="coefficient 'cm' has shape"):
-        AeroDatabase(db.s_ref, db.d_ref, db.mach, db.incidence, db.mass, db.cg, bad)
+    with pytest.raises(AeroDatabaseError, match="coefficient 'cn': data holds a non-finite value"):
+        AeroDatabase.from_grid(*grid, mach, inc, mass, db.cg_by_mass[1], bad)
+    with pytest.raises(AeroDatabaseError, match="coefficient 'ca_off': axis 'mach' must increase strictly"):
+        AeroDatabase.from_grid(*grid, mach[::-1], inc, mass, db.cg_by_mass[1], raw)
+    bad = dict(raw)
+    bad["cm"] = raw["cm"][:, :2, :]
+    with pytest.raises(AeroDatabaseError, match="coefficient 'cm': data has shape"):
+        AeroDatabase.from_grid(*grid, mach, inc, mass, db.cg_by_mass[1], bad)

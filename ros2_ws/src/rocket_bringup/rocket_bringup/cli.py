@@ -5,6 +5,7 @@
   rocket-twin validate [--config FILE]                                   check a mission file
   rocket-twin summary  FILE.mcap                                         summary of a recorded run
   rocket-twin replay   FILE.mcap [--rate R]                              republish a recorded run (R x sim time, 0 = fast)
+  rocket-twin aero     [--config FILE] [--out DIR] [--save-db FILE]      the aero database's figure set (PNG), or save it
 """
 from __future__ import annotations
 
@@ -43,6 +44,23 @@ def _derived(cfg_path: Path, sets: list):
     return derived_config(cfg_path, out, over)
 
 
+def _aero(cfg, args) -> int:
+    """Figures (and optionally the file) of the configured database, with the margin along the nominal burn."""
+    from rocket_aero.dbfile import save_database
+    from rocket_aero.plots import plot_database
+    from .inprocess import Models, run_inprocess
+    m = Models(cfg)
+    db = m.aero.db
+    burn_cfg = cfg.model_copy(update={"mission": cfg.mission.model_copy(update={"max_time_s": m.dynamics.motor.burn_time_s})})
+    res = run_inprocess(burn_cfg)
+    paths = plot_database(db, args.out, cfg.vehicle.name, (res.t, res.mass_kg, res.mach))
+    for p in paths:
+        print(p)
+    if args.save_db:
+        print(save_database(db, args.save_db, cfg.vehicle.name))
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="rocket-twin", description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -60,6 +78,10 @@ def main(argv=None) -> int:
             p.add_argument("--mode", choices=("lockstep", "monolithic"), default="lockstep")
     p = sub.add_parser("summary")
     p.add_argument("mcap", type=Path)
+    p = sub.add_parser("aero")
+    p.add_argument("--config", type=Path, default=None)
+    p.add_argument("--out", type=Path, default=Path("docs/figures/aero"))
+    p.add_argument("--save-db", type=Path, default=None, help="write the database in the documented file format")
     p = sub.add_parser("replay")
     p.add_argument("mcap", type=Path)
     p.add_argument("--rate", type=float, default=1.0, help="multiple of recorded sim time; 0 = as fast as possible")
@@ -97,9 +119,17 @@ def main(argv=None) -> int:
     except ConfigError as exc:
         print(str(exc), file=sys.stderr)
         return 2
+    from .launcher import preflight
+    try:
+        preflight(cfg)
+    except ConfigError as exc:
+        print(str(exc), file=sys.stderr)
+        return 2
     if args.cmd == "validate":
         print(f"{cfg_path}: valid ({cfg.vehicle.name}, {cfg.mission.name})")
         return 0
+    if args.cmd == "aero":
+        return _aero(cfg, args)
     from .inprocess import run_inprocess
     res = run_inprocess(cfg, mode=args.mode)
     s = summarize(res)

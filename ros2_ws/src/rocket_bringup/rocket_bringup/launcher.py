@@ -128,6 +128,19 @@ def describe_exit(rc: int) -> str:
     return f"exited with code {rc}"
 
 
+def preflight(cfg):
+    """Build what the nodes will build from their data files (aero database and overrides,
+    motor, sounding, MIL-HDBK-310 tables), so a bad file is refused before any node starts."""
+    from rocket_aero.database import AeroDatabaseError
+    from rocket_bringup.inprocess import Models
+    from rocket_core.sounding import SoundingError
+    from rocket_dynamics.motor import MotorFileError
+    try:
+        Models(cfg)
+    except (AeroDatabaseError, SoundingError, MotorFileError, ValueError) as exc:
+        raise ConfigError(f"invalid mission data: {exc}") from None
+
+
 def run_graph(config_path, name: str | None = None, runs_dir: str | None = None, domain_id: int | None = None,
               wall_timeout_s: float | None = None, quiet: bool = False) -> GraphResult:
     """Fly the mission of `config_path` through the node graph and record it.
@@ -137,6 +150,7 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     """
     t0 = time.monotonic()
     cfg = load_config(config_path)      # raises ConfigError before anything starts
+    preflight(cfg)
     name = name or cfg.mission.name
     base = Path(runs_dir) if runs_dir else Path(cfg.recorder.output_dir)
     run_dir = base / name

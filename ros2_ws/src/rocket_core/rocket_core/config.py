@@ -292,6 +292,8 @@ class VehicleCfg(_Strict):
 
 class AeroCfg(_Strict):
     database: str = Field(default="generated", description="'generated' or a database file relative to the config")
+    override_files: List[str] = Field(default_factory=list,
+                                      description="database files whose coefficients replace the database's")
     surface_roughness_m: float = Field(default=20e-6, ge=0, le=1e-3)
     mach_points: List[float]
     alpha_points_deg: List[float]
@@ -457,6 +459,9 @@ def _check_files(cfg: MissionConfig) -> list[str]:
             out.append(f"environment.sounding_file: {from_err}")
     if cfg.aero.database != "generated" and not cfg.resolve(cfg.aero.database).is_file():
         out.append(f"aero.database = {cfg.aero.database!r}: file not found; accepted: 'generated' or an existing file")
+    for i, f in enumerate(cfg.aero.override_files):
+        if not cfg.resolve(f).is_file():
+            out.append(f"aero.override_files[{i}] = {f!r}: file not found (looked in {cfg.resolve(f)})")
     return out
 
 
