@@ -33,7 +33,10 @@ TABLES = {
     "cnr": (("mass", "mach"), None, "yaw damping, per unit r d / 2V"),
     "clp": (("mach",), None, "roll damping, per unit p d / 2V"),
     "cl_cant": (("mach",), None, "rolling moment from fin cant"),
+    "ca_friction": (("mach",), None, "skin-friction part of C_A at the reference Reynolds number (optional)"),
+    "cf_ref": (("mach",), None, "flat-plate skin-friction coefficient at the reference Reynolds number (optional)"),
 }
+OPTIONAL = {"ca_friction", "cf_ref"}     # present: C_A follows the flight's Reynolds number
 AXIS_UNITS = {"mach": "-", "incidence": "rad", "mass": "kg"}
 
 
@@ -81,7 +84,7 @@ class AeroDatabase:
 
     def __post_init__(self):
         for key in TABLES:
-            if key not in self.tables:
+            if key not in self.tables and key not in OPTIONAL:
                 raise AeroDatabaseError(f"{self.meta.get('source', '<in memory>')}: coefficient '{key}' is missing")
         for t in self.tables.values():
             t.validate()

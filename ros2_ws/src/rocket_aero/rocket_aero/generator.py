@@ -9,8 +9,10 @@ drag (power-off on the whole base, power-on on the base around the nozzle), fin
 leading- and trailing-edge pressure drag, a supersonic fin wave drag 4 (t/c)^2 / beta, and
 rail-button drag as OpenRocket's launch-lug term (max(1.3 - 0.3 l/d, 1) C_D,stag on the frontal area).
 Damping: C_mq = -2 sum CN_alpha,i ((x_i - x_cg)/d)^2 over components; roll damping by
-fin strip theory. Reynolds number at each Mach from the US76 sea-level state
-(a documented simplification).
+fin strip theory. The tables hold the drag at a reference Reynolds number (sea level at
+each Mach); the friction part and the reference C_f are stored too (``ca_friction``,
+``cf_ref``), so that the aero model rescales the friction to the flight's own Reynolds
+number at run time.
 """
 from __future__ import annotations
 
@@ -211,21 +213,27 @@ class Generator:
         return cn, (moment / cn if cn != 0 else comps[0][2])
 
     # ------------------------------------------------------------------ drag
-    def drag0(self, m, power_on: bool):
-        """Zero-incidence drag coefficient on A_ref."""
+    def reference_reynolds(self, m) -> float:
+        """Reynolds number of the tables at Mach m (sea level; Mach 0.05 for the Mach-0 row)."""
+        return SEA_LEVEL["rho"] * max(m, 0.05) * SEA_LEVEL["a"] * self.out.length / SEA_LEVEL["mu"]
+
+    def friction(self, m, re=None):
+        """(C_f, skin-friction drag on A_ref) at Mach m and Reynolds number re (default: the reference)."""
         o, f, a_ref = self.out, self.fins, self.a_ref
         L = o.length
-        # Reynolds number at the sea-level state for this Mach; the Mach-0 row (pad, slow
-        # descent) takes the Reynolds number of Mach 0.05 (17 m/s) rather than Re = 0
-        speed = max(m, 0.05) * SEA_LEVEL["a"]
-        re = SEA_LEVEL["rho"] * speed * L / SEA_LEVEL["mu"]
+        re = self.reference_reynolds(m) if re is None else re
         cf = skin_friction(re, m, self.cfg.aero.surface_roughness_m / L)
         x = np.linspace(0.0, L, 4001)
         r = o.r(x)
         a_wet_body = float(np.trapezoid(2 * np.pi * r * np.sqrt(1 + np.gradient(r, x) ** 2), x))
         fineness = L / self.d
         a_wet_fins = 2.0 * f.count * f.area
-        cd_fric = cf * ((1 + 1 / (2 * fineness)) * a_wet_body + (1 + 2 * f.thickness / f.mac) * a_wet_fins) / a_ref
+        return cf, cf * ((1 + 1 / (2 * fineness)) * a_wet_body + (1 + 2 * f.thickness / f.mac) * a_wet_fins) / a_ref
+
+    def drag0(self, m, power_on: bool):
+        """Zero-incidence drag coefficient on A_ref (at the reference Reynolds number)."""
+        o, f, a_ref = self.out, self.fins, self.a_ref
+        _, cd_fric = self.friction(m)
         cd_nose = nose_pressure_cd(m, o.nose_length / self.d)
         a_base = math.pi * o.aft_radius ** 2
         if power_on:
@@ -295,12 +303,13 @@ class Generator:
         t = {k: np.zeros(s) for k, s in (("ca_off", (nM, nA)), ("ca_on", (nM, nA)), ("cn", (nM, nA)),
                                           ("cy", (nM, nA)), ("cm", (nK, nM, nA)), ("cn_yaw", (nK, nM, nA)),
                                           ("cmq", (nK, nM)), ("cnr", (nK, nM)), ("clp", (nM,)),
-                                          ("cl_cant", (nM,)))}
+                                          ("cl_cant", (nM,)), ("ca_friction", (nM,)), ("cf_ref", (nM,)))}
         for i, m in enumerate(mach):
             cd_off, cd_on = self.drag0(m, False), self.drag0(m, True)
             _, clp = self.damping(m, cgs[0])
             t["clp"][i] = clp
             t["cl_cant"][i] = self.roll_forcing(m)
+            t["cf_ref"][i], t["ca_friction"][i] = self.friction(m)
             for j, a in enumerate(inc):
                 cn, xcp = self.normal(m, a)
                 fa = axial_alpha_factor(a)

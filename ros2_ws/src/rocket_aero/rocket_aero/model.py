@@ -8,7 +8,7 @@ from rocket_core.loadmodel import AeroCoefficients, aero_loads, incidence
 from rocket_core.types import AeroOutput
 
 from .database import CoefficientLookup
-from .generator import Generator
+from .generator import Generator, skin_friction
 
 
 def build_database(cfg, mass_model):
@@ -35,8 +35,20 @@ class AeroModel:
         self.db = database if database is not None else build_database(cfg, mass_model)
         self.lookup = CoefficientLookup(self.db)
         self.clamped_steps = 0
+        self.length = cfg.vehicle.length_m
+        self.rel_rough = cfg.aero.surface_roughness_m / self.length
+        self.reynolds = cfg.aero.reynolds_correction and all(k in self.db.tables for k in ("ca_friction", "cf_ref"))
 
-    def coefficients(self, mach, alpha, beta, mass, power_on):
+    def friction_increment(self, mach, reynolds):
+        """C_A change from the tables' reference Reynolds number to the flight's (skin friction)."""
+        if not self.reynolds or reynolds <= 0.0:
+            return 0.0
+        lk = self.lookup
+        cf_ref = lk.mach_coefficient("cf_ref", mach).value
+        ca_f = lk.mach_coefficient("ca_friction", mach).value
+        return ca_f * (skin_friction(reynolds, mach, self.rel_rough) / cf_ref - 1.0)
+
+    def coefficients(self, mach, alpha, beta, mass, power_on, reynolds=0.0):
         lk = self.lookup
         ca_tab = "ca_on" if power_on else "ca_off"
         ca_a = lk.incidence_coefficient(ca_tab, mach, alpha)
@@ -52,7 +64,7 @@ class AeroModel:
         clc = lk.mach_coefficient("cl_cant", mach)
         return AeroCoefficients(
             mach=mach, alpha=alpha, beta=beta, s_ref=self.db.s_ref, d_ref=self.db.d_ref,
-            ca=ca_a.value + ca_b.value - ca_0.value, cn=cn.value, cy=cy.value, cm=cm.value, cn_yaw=cnw.value,
+            ca=ca_a.value + ca_b.value - ca_0.value + self.friction_increment(mach, reynolds), cn=cn.value, cy=cy.value, cm=cm.value, cn_yaw=cnw.value,
             cl_roll=clc.value, dca_dalpha=ca_a.slope, dca_dbeta=ca_b.slope, dcn_dalpha=cn.slope,
             dcm_dalpha=cm.slope, dcy_dbeta=cy.slope, dcn_yaw_dbeta=cnw.slope, cmq=cmq.value, cnr=cnr.value,
             clp=clp.value, mach_clamped=cn.mach_clamped)
@@ -61,7 +73,8 @@ class AeroModel:
         """(force, moment, coefficients, airspeed, q) for an air-relative velocity in body FRD."""
         speed, alpha, beta = incidence(v_air_body)
         mach = speed / env.speed_of_sound if env.speed_of_sound > 0 else 0.0
-        c = self.coefficients(mach, alpha, beta, mass, thrust > 0.0)
+        re = env.density * speed * self.length / env.viscosity if env.viscosity > 0 else 0.0
+        c = self.coefficients(mach, alpha, beta, mass, thrust > 0.0, re)
         f, m = aero_loads(c, v_air_body, omega_body, env.density)
         return f, m, c, speed, 0.5 * env.density * speed * speed
 

@@ -77,3 +77,23 @@ def test_zero_incidence_drag_in_expected_range(gen):
     for m in (0.3, 0.9, 1.1, 1.5, 2.2, 2.6):
         assert 0.3 < gen.drag0(m, False) < 0.7
         assert gen.drag0(m, True) < gen.drag0(m, False)   # a thrusting motor fills the base
+
+
+def test_skin_friction_follows_the_flight_reynolds_number(gen):
+    """C_A's friction part is rescaled from the tables' sea-level Reynolds number to the flight's."""
+    from rocket_aero.model import AeroModel
+    model = AeroModel(gen.cfg, gen.mass_model, gen.build())
+    m = 0.5
+    rel = 20e-6 / 2.941
+    # reference: sea level at Mach 0.5 is above the critical Reynolds number 51 (Rs/L)^-1.039,
+    # so C_f is roughness-limited: 0.032 (Rs/L)^0.2, times the subsonic factor 1 - 0.1 M^2
+    re_ref = 1.225 * m * 340.294 * 2.941 / 1.7894e-5
+    assert re_ref > 51 * rel ** -1.039
+    cf_ref = 0.032 * rel ** 0.2 * (1 - 0.1 * m * m)
+    assert model.friction_increment(m, re_ref) == pytest.approx(0.0, abs=1e-12)
+    # at 10 km the Reynolds number is about 3e6: smooth turbulent C_f = 1 / (1.50 ln Re - 5.6)^2
+    re = 3.0e6
+    cf = (1 - 0.1 * m * m) / (1.50 * math.log(re) - 5.6) ** 2
+    ca_f = model.lookup.mach_coefficient("ca_friction", m).value
+    assert model.friction_increment(m, re) == pytest.approx(ca_f * (cf / cf_ref - 1), rel=1e-9)
+    assert model.friction_increment(m, re) > 0      # lower Reynolds number, more friction

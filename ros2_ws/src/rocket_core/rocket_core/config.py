@@ -295,6 +295,7 @@ class AeroCfg(_Strict):
     override_files: List[str] = Field(default_factory=list,
                                       description="database files whose coefficients replace the database's")
     surface_roughness_m: float = Field(default=20e-6, ge=0, le=1e-3)
+    reynolds_correction: bool = Field(default=True, description="rescale skin friction to the flight's Reynolds number")
     mach_points: List[float]
     alpha_points_deg: List[float]
     mass_points: int = Field(default=16, ge=2, le=64)
