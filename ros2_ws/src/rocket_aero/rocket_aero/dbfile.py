@@ -26,6 +26,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from rocket_core.config import read_yaml
+
 from .database import TABLES, AeroDatabase, AeroDatabaseError, Table
 
 FORMAT = "rocket-twin-aero-db/1"
@@ -37,12 +39,7 @@ def load_tables(path: str | Path):
     """(s_ref, d_ref, {name: Table}, cg_by_mass) from a database file, every table checked."""
     path = Path(path)
     src = str(path)
-    if not path.is_file():
-        raise AeroDatabaseError(f"{src}: aero database file not found")
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise AeroDatabaseError(f"{src}: not valid YAML: {exc}") from None
+    doc = read_yaml(path, AeroDatabaseError)
     if not isinstance(doc, dict) or doc.get("format") != FORMAT:
         raise AeroDatabaseError(f"{src}: 'format' must be {FORMAT!r}")
     ref = doc.get("reference") or {}

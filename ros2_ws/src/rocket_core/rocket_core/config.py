@@ -485,13 +485,19 @@ def load_config(path: str | Path) -> MissionConfig:
         With one line per problem (field, value, accepted range).
     """
     path = Path(path)
-    if not path.is_file():
-        raise ConfigError(f"mission config {path}: file not found")
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"mission config {path}: not valid YAML: {exc}") from None
+    data = read_yaml(path, ConfigError, "mission config ")
     return config_from_dict(data, source=str(path), base_dir=str(path.resolve().parent))
+
+
+def read_yaml(path: Path, error=ConfigError, label: str = ""):
+    """The parsed YAML document of `path`, or `error` saying the file is missing or not YAML."""
+    path = Path(path)
+    if not path.is_file():
+        raise error(f"{label}{path}: file not found")
+    try:
+        return yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise error(f"{label}{path}: not valid YAML: {exc}") from None
 
 
 def deg(x: float) -> float:
