@@ -8,6 +8,7 @@ deterministic parts (atmosphere, mean wind) at any altitude, for stage evaluatio
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 from rocket_core.rng import stream
 from rocket_core.sounding import read_sounding
@@ -68,10 +69,9 @@ class EnvironmentModel:
         gust = self.gust.value(self.gust_state)
         self.gust_state = self.gust.step(self.gust_state, state.t, state.height_agl_m, v_air, self.dt)
         if self.turb is None:
-            return EnvironmentSample(**{**base.__dict__, "gust_body": gust})
+            return replace(base, gust_body=gust)
         ts = self.turb.step(max(state.height_agl_m, 0.0), v_air)
-        return EnvironmentSample(**{**base.__dict__, "gust_body": gust, "turbulence_body": ts.velocity_body,
-                                    "turbulence_rates": ts.rates_body, "turbulence_sigma": ts.sigma,
-                                    "turbulence_length": ts.lengths})
+        return replace(base, gust_body=gust, turbulence_body=ts.velocity_body, turbulence_rates=ts.rates_body,
+                       turbulence_sigma=ts.sigma, turbulence_length=ts.lengths)
 
 
