@@ -54,6 +54,9 @@ def test_graph_flies_to_touchdown_and_loses_no_message(nominal):
             assert n == steps, f"{t.name}: {n} messages for {steps} lockstep steps"
     gnss_every = 10
     assert len(msgs["/gnss/fix"]) == (steps - 1) // gnss_every + 1
+    from rocket_core.schedule import ACK_EVERY
+    for ack in ("/lockstep/sensor_ack", "/lockstep/recorder_ack"):
+        assert len(msgs[ack]) == (steps - 1) // ACK_EVERY + 1
     assert len(msgs["/rocket/events"]) == 7
     assert len(msgs["/lockstep/ready"]) == len(PARTICIPANTS) - 1
     assert len(msgs["/lockstep/status"]) == 1

@@ -19,7 +19,7 @@ from rocket_msgs.msg import RunStatus, StepAck
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import EXIT_OK, load_node_config, spin_node, steady_timer
 from rocket_core.ros.qos import profile, qos_yaml
-from rocket_core.schedule import TOPICS
+from rocket_core.schedule import TOPICS, acknowledges
 
 from .mcap_io import BagWriter, stamp_ns
 
@@ -58,7 +58,9 @@ class RecorderNode(Node):
                 return
             self.bag.write(name, data)
             if key == "state":
-                self.ack_pub.publish(cv.ack(self._state_step(data), stamp_ns(data) * 1e-9, "recorder"))
+                step = self._state_step(data)
+                if acknowledges(step):
+                    self.ack_pub.publish(cv.ack(step, stamp_ns(data) * 1e-9, "recorder"))
             elif key == "status":
                 self._on_status(data)
         return cb

@@ -13,9 +13,9 @@ order. Per step k:
     7. dynamics        (aero k, recovery k, environment k) -> integrates to t_k+1
 
 Dynamics advances from k to k+1 only when environment k, aero k and recovery k have
-arrived and the sensor and recorder acknowledgements of step k-1 are in (a window of
-one step keeps them off the critical path but bounds their lag). QoS profiles are
-named here as plain data; rocket_core.ros.qos turns them into rclpy profiles.
+arrived and the sensor and recorder acknowledgements of an earlier step are in (they ack
+every ACK_EVERY-th step: off the critical path, lag bounded; see ``needed_steps``).
+QoS profiles are named here as plain data; rocket_core.ros.qos turns them into rclpy profiles.
 """
 from __future__ import annotations
 
@@ -47,7 +47,9 @@ QOS = {
     # reliability, durability, depth
     "lockstep": ("reliable", "volatile", 100),
     "sensor": ("reliable", "volatile", 100),   # reliable: the recorder must lose nothing; best-effort readers match
-    "clock": ("reliable", "volatile", 10),      # matches rclpy's best-effort /clock subscription
+    # reliable with the same depth as the lockstep topics: the recorder may lag up to 2 * ACK_EVERY
+    # steps and must lose nothing; rclpy's best-effort depth-1 TimeSource subscription still matches
+    "clock": ("reliable", "volatile", 100),
     "latched": ("reliable", "transient_local", 32),
 }
 
@@ -65,9 +67,9 @@ TOPICS = {
     "gnss": Topic("/gnss/fix", "sensor_msgs/msg/NavSatFix", ("virtual_sensor",), (), "sensor", False),
     "ground_truth": Topic("/ground_truth/odom", "nav_msgs/msg/Odometry", ("virtual_sensor",), (), "sensor", True),
     "sensor_ack": Topic("/lockstep/sensor_ack", "rocket_msgs/msg/StepAck", ("virtual_sensor",), ("dynamics",),
-                        "lockstep", True),
+                        "lockstep", False),
     "recorder_ack": Topic("/lockstep/recorder_ack", "rocket_msgs/msg/StepAck", ("recorder",), ("dynamics",),
-                          "lockstep", True),
+                          "lockstep", False),
     "events": Topic("/rocket/events", "rocket_msgs/msg/FlightEvent", ("dynamics", "recovery"), (), "latched", False),
     "ready": Topic("/lockstep/ready", "rocket_msgs/msg/StepAck",
                    ("environment", "aero", "recovery", "virtual_sensor", "recorder"), ("dynamics",), "latched", False),
@@ -75,8 +77,28 @@ TOPICS = {
                     ("environment", "aero", "recovery", "virtual_sensor", "recorder"), "latched", False),
 }
 
-# what dynamics waits for before advancing from step k (topic key -> step offset)
-DYNAMICS_WAITS = {"environment": 0, "aero_loads": 0, "recovery_loads": 0, "sensor_ack": -1, "recorder_ack": -1}
+# The sensor and the recorder acknowledge every ACK_EVERY-th step. Dynamics advances from
+# step k when environment, aero and recovery of step k are in and both acks of the last
+# acknowledged step at least ACK_EVERY behind k (so they lag by fewer than 2 * ACK_EVERY
+# steps, well inside the depth-100 queues, and stay off the critical path).
+ACK_EVERY = 10
+DYNAMICS_WAITS = ("environment", "aero_loads", "recovery_loads", "sensor_ack", "recorder_ack")
+ACK_TOPICS = ("sensor_ack", "recorder_ack")
+
+
+def needed_steps(k: int, final: bool = False) -> dict:
+    """The step of each topic dynamics needs before advancing from step k (None: nothing yet).
+
+    At the final step the acks of the last multiple of ACK_EVERY are needed.
+    """
+    ack = (k // ACK_EVERY) * ACK_EVERY if final else ((k - ACK_EVERY) // ACK_EVERY) * ACK_EVERY
+    ack = ack if ack >= 0 else None
+    return {"environment": k, "aero_loads": k, "recovery_loads": k, "sensor_ack": ack, "recorder_ack": ack}
+
+
+def acknowledges(step: int) -> bool:
+    """True when the sensor and the recorder acknowledge this step."""
+    return step % ACK_EVERY == 0
 
 
 def recorded_topics():

@@ -3,7 +3,7 @@
 Start-up: waits for /lockstep/ready from every participant (the recorder included) and
 for its own publishers to be matched, then publishes step 0. Step k -> k+1 happens
 only when the environment, aero and recovery messages stamped t_k and the sensor and
-recorder acknowledgements of step k-1 are in (rocket_core.schedule.DYNAMICS_WAITS).
+recorder acknowledgements of an earlier step are in (rocket_core.schedule.needed_steps).
 A participant silent for ``participant_timeout_s`` aborts the run with an error naming
 the node and topic; the final status is latched on /lockstep/status.
 """
@@ -20,7 +20,7 @@ from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import (EXIT_ERROR, EXIT_OK, EXIT_TIMEOUT, load_node_config, spin_node,
                                          steady_timer, wait_matched)
 from rocket_core.ros.qos import topic_profile
-from rocket_core.schedule import DYNAMICS_WAITS, PARTICIPANTS, TOPICS, producer_of, subscribers_of
+from rocket_core.schedule import ACK_TOPICS, PARTICIPANTS, TOPICS, needed_steps, producer_of, subscribers_of
 
 from .model import DynamicsModel
 
@@ -42,7 +42,8 @@ class DynamicsNode(Node):
         self.expected["status"] = len(TOPICS["status"].consumers)
         ins = {"environment": Environment, "aero_loads": AeroLoads, "recovery_loads": RecoveryLoads,
                "sensor_ack": StepAck, "recorder_ack": StepAck}
-        self.buf = {k: {} for k in ins}
+        self.buf = {k: {} for k in ins if k not in ACK_TOPICS}
+        self.acked = {k: -1 for k in ACK_TOPICS}
         for k, c in ins.items():
             self.create_subscription(c, TOPICS[k].name, self._make_cb(k), topic_profile(k))
         self.ready = set()
@@ -64,7 +65,10 @@ class DynamicsNode(Node):
                 self.get_logger().info("recorder closed the MCAP file; dynamics exits")
                 self.exit_code = self.final_code
                 return
-            self.buf[key][msg.step] = msg
+            if key in ACK_TOPICS:
+                self.acked[key] = max(self.acked[key], msg.step)
+            else:
+                self.buf[key][msg.step] = msg
             if self.running:
                 self._try_advance()
         return cb
@@ -72,20 +76,19 @@ class DynamicsNode(Node):
     def _on_ready(self, msg):
         self.ready.add(msg.participant)
 
-    def _have(self, k):
-        for key, off in DYNAMICS_WAITS.items():
-            need = k + off
-            if need >= 0 and need not in self.buf[key]:
-                return False
-        return True
-
-    def _missing(self, k):
+    def _missing(self, k, final=False):
+        """What dynamics still waits for before advancing from step k."""
         out = []
-        for key, off in DYNAMICS_WAITS.items():
-            need = k + off
-            if need >= 0 and need not in self.buf[key]:
+        for key, need in needed_steps(k, final).items():
+            if need is None:
+                continue
+            have = (self.acked[key] >= need) if key in ACK_TOPICS else (need in self.buf[key])
+            if not have:
                 out.append(f"{TOPICS[key].name} (step {need}) from node '{producer_of(key)}'")
         return out
+
+    def _have(self, k, final=False):
+        return not self._missing(k, final)
 
     # ------------------------------------------------------------------ lockstep
     def _publish_step(self):
@@ -100,7 +103,7 @@ class DynamicsNode(Node):
     def _try_advance(self):
         k = self.s.step
         if self.final_step is not None:
-            if self.closing_since is None and all(k in self.buf[key] for key in DYNAMICS_WAITS):
+            if self.closing_since is None and self._have(k, final=True):
                 self._finish(RunStatus.FINISHED, "touchdown" if self.s.landed else "max_time_s reached")
             return
         if not self._have(k):
@@ -113,8 +116,6 @@ class DynamicsNode(Node):
         aero = cv.aero_from_msg(b["aero_loads"].pop(k), self.dt)
         rec = cv.recovery_from_msg(b["recovery_loads"].pop(k), self.dt)
         env = cv.env_from_msg(b["environment"].pop(k), self.dt)
-        b["sensor_ack"].pop(k - 1, None)
-        b["recorder_ack"].pop(k - 1, None)
         try:
             self.s, self.pending = self.model.advance(self.s, aero, rec, env)
         except Exception as exc:
@@ -155,9 +156,7 @@ class DynamicsNode(Node):
                                                 f"{[TOPICS[k].name for k in unmatched]}", EXIT_TIMEOUT)
             return
         if now - self.t_wait > self.timeout:
-            missing = self._missing(self.s.step) if self.final_step is None else [
-                f"{TOPICS[k].name} (step {self.s.step}) from node '{producer_of(k)}'"
-                for k in DYNAMICS_WAITS if self.s.step not in self.buf[k]]
+            missing = self._missing(self.s.step, final=self.final_step is not None)
             reason = (f"lockstep timeout at step {self.s.step} (t = {self.s.t:.2f} s): nothing from "
                       f"{', '.join(missing)} within {self.timeout:.1f} s")
             self._finish(RunStatus.ABORTED, reason, EXIT_TIMEOUT)

@@ -10,6 +10,7 @@ from sensor_msgs.msg import Imu, NavSatFix
 from rocket_core.earth import earth_from_config
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import Participant, spin_node
+from rocket_core.schedule import acknowledges
 
 from . import conversions as sc
 from .model import SensorModel
@@ -28,7 +29,8 @@ class SensorNode(Participant):
         if out.gnss is not None:
             self.publish("gnss", sc.gnss_to_msg(out.gnss))
         self.publish("ground_truth", sc.truth_to_msg(out.truth))
-        self.publish("sensor_ack", cv.ack(step, state.t, "virtual_sensor"))
+        if acknowledges(step):
+            self.publish("sensor_ack", cv.ack(step, state.t, "virtual_sensor"))
 
 
 def main():
