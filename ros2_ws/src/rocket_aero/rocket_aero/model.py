@@ -67,7 +67,8 @@ class AeroModel:
             ca=ca_a.value + ca_b.value - ca_0.value + self.friction_increment(mach, reynolds), cn=cn.value, cy=cy.value, cm=cm.value, cn_yaw=cnw.value,
             cl_roll=clc.value, dca_dalpha=ca_a.slope, dca_dbeta=ca_b.slope, dcn_dalpha=cn.slope,
             dcm_dalpha=cm.slope, dcy_dbeta=cy.slope, dcn_yaw_dbeta=cnw.slope, cmq=cmq.value, cnr=cnr.value,
-            clp=clp.value, mach_clamped=cn.mach_clamped)
+            clp=clp.value,
+            mach_clamped=any(x.mach_clamped for x in (ca_a, cn, cy, cm, cnw, cmq, cnr, clp, clc)))
 
     def evaluate(self, v_air_body, omega_body, mass, thrust, env):
         """(force, moment, coefficients, airspeed, q) for an air-relative velocity in body FRD."""

@@ -108,3 +108,11 @@ def test_axis_order_in_the_file_is_honoured(tmp_path):
     t = tables["cmq"]
     assert tuple(t.axes) == ("mass", "mach")
     assert t.data.tolist() == [[1.0, 3.0, 5.0], [2.0, 4.0, 6.0]]     # value at (mass 30, mach 1) is 4
+
+
+def test_a_user_table_clamping_in_mach_is_counted(tmp_path, generated):
+    cfg, mm, db = generated
+    # a CFD damping table that stops at Mach 1.2: above it the lookup clamps, and says so
+    over = AeroModel(cfg, mm, apply_overrides(db, [override_file(tmp_path, "cmq", -900.0, mach=(0.3, 0.8, 1.2))]))
+    assert over.coefficients(1.5, 0.01, 0.0, 30.0, True).mach_clamped
+    assert not over.coefficients(1.0, 0.01, 0.0, 30.0, True).mach_clamped
