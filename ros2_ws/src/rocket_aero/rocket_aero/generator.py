@@ -17,6 +17,7 @@ number at run time.
 from __future__ import annotations
 
 import math
+from functools import cached_property
 
 import numpy as np
 
@@ -193,6 +194,10 @@ class Generator:
         comps.append(("fins", cna_f, x_f))
         return comps
 
+    @cached_property
+    def _body_lift(self):
+        return self.body_lift()
+
     def body_lift(self):
         """Galejs body lift: (K A_plan / A_ref, planform centroid x)."""
         x = np.linspace(0.0, self.out.length, 4001)
@@ -204,7 +209,7 @@ class Generator:
     def normal(self, m, alpha):
         """(C_N, x_cp) at Mach m and incidence alpha >= 0 [rad]."""
         comps = self.components(m)
-        k_bl, x_bl = self.body_lift()
+        k_bl, x_bl = self._body_lift
         sa = math.sin(alpha)
         cn_list = [(cna * (sa / alpha if alpha > 0 else 1.0) * alpha, x) for _, cna, x in comps]
         cn_list.append((k_bl * sa * sa, x_bl))
@@ -217,18 +222,21 @@ class Generator:
         """Reynolds number of the tables at Mach m (sea level; Mach 0.05 for the Mach-0 row)."""
         return SEA_LEVEL["rho"] * max(m, 0.05) * SEA_LEVEL["a"] * self.out.length / SEA_LEVEL["mu"]
 
-    def friction(self, m, re=None):
-        """(C_f, skin-friction drag on A_ref) at Mach m and Reynolds number re (default: the reference)."""
-        o, f, a_ref = self.out, self.fins, self.a_ref
-        L = o.length
-        re = self.reference_reynolds(m) if re is None else re
-        cf = skin_friction(re, m, self.cfg.aero.surface_roughness_m / L)
-        x = np.linspace(0.0, L, 4001)
+    @cached_property
+    def _friction_area(self) -> float:
+        """Form-factor-weighted wetted area of body and fins over A_ref (multiplies C_f)."""
+        o, f = self.out, self.fins
+        x = np.linspace(0.0, o.length, 4001)
         r = o.r(x)
         a_wet_body = float(np.trapezoid(2 * np.pi * r * np.sqrt(1 + np.gradient(r, x) ** 2), x))
-        fineness = L / self.d
+        fineness = o.length / self.d
         a_wet_fins = 2.0 * f.count * f.area
-        return cf, cf * ((1 + 1 / (2 * fineness)) * a_wet_body + (1 + 2 * f.thickness / f.mac) * a_wet_fins) / a_ref
+        return ((1 + 1 / (2 * fineness)) * a_wet_body + (1 + 2 * f.thickness / f.mac) * a_wet_fins) / self.a_ref
+
+    def friction(self, m):
+        """(C_f, skin-friction drag on A_ref) at Mach m and the tables' reference Reynolds number."""
+        cf = skin_friction(self.reference_reynolds(m), m, self.cfg.aero.surface_roughness_m / self.out.length)
+        return cf, cf * self._friction_area
 
     def drag0(self, m, power_on: bool):
         """Zero-incidence drag coefficient on A_ref (at the reference Reynolds number)."""

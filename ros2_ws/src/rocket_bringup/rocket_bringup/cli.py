@@ -44,12 +44,11 @@ def _derived(cfg_path: Path, sets: list):
     return derived_config(cfg_path, out, over)
 
 
-def _aero(cfg, args) -> int:
+def _aero(cfg, args, m) -> int:
     """Figures (and optionally the file) of the configured database, with the margin along the nominal burn."""
     from rocket_aero.dbfile import save_database
     from rocket_aero.plots import plot_database
-    from .inprocess import Models, run_inprocess
-    m = Models(cfg)
+    from .inprocess import run_inprocess
     db = m.aero.db
     burn_cfg = cfg.model_copy(update={"mission": cfg.mission.model_copy(update={"max_time_s": m.dynamics.motor.burn_time_s})})
     res = run_inprocess(burn_cfg)
@@ -121,7 +120,7 @@ def main(argv=None) -> int:
         return 2
     from .launcher import preflight
     try:
-        preflight(cfg)
+        models = preflight(cfg)
     except ConfigError as exc:
         print(str(exc), file=sys.stderr)
         return 2
@@ -129,9 +128,9 @@ def main(argv=None) -> int:
         print(f"{cfg_path}: valid ({cfg.vehicle.name}, {cfg.mission.name})")
         return 0
     if args.cmd == "aero":
-        return _aero(cfg, args)
+        return _aero(cfg, args, models)
     from .inprocess import run_inprocess
-    res = run_inprocess(cfg, mode=args.mode)
+    res = run_inprocess(cfg, mode=args.mode, models=models)
     s = summarize(res)
     out = Path(args.runs_dir or cfg.recorder.output_dir) / (args.name or cfg.mission.name + f"_inprocess_{args.mode}")
     out.mkdir(parents=True, exist_ok=True)

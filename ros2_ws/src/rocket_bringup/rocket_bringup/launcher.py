@@ -130,13 +130,14 @@ def describe_exit(rc: int) -> str:
 
 def preflight(cfg):
     """Build what the nodes will build from their data files (aero database and overrides,
-    motor, sounding, MIL-HDBK-310 tables), so a bad file is refused before any node starts."""
+    motor, sounding, MIL-HDBK-310 tables), so a bad file is refused before any node starts.
+    Returns the models, for callers that fly in process."""
     from rocket_aero.database import AeroDatabaseError
     from rocket_bringup.inprocess import Models
     from rocket_core.sounding import SoundingError
     from rocket_dynamics.motor import MotorFileError
     try:
-        Models(cfg)
+        return Models(cfg)
     except (AeroDatabaseError, SoundingError, MotorFileError, ValueError) as exc:
         raise ConfigError(f"invalid mission data: {exc}") from None
 

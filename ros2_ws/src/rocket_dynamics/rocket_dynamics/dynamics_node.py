@@ -76,19 +76,22 @@ class DynamicsNode(Node):
     def _on_ready(self, msg):
         self.ready.add(msg.participant)
 
-    def _missing(self, k, final=False):
-        """What dynamics still waits for before advancing from step k."""
-        out = []
+    def _pending(self, k, final=False):
+        """(topic key, step) pairs dynamics still waits for before advancing from step k."""
         for key, need in needed_steps(k, final).items():
             if need is None:
                 continue
             have = (self.acked[key] >= need) if key in ACK_TOPICS else (need in self.buf[key])
             if not have:
-                out.append(f"{TOPICS[key].name} (step {need}) from node '{producer_of(key)}'")
-        return out
+                yield key, need
 
     def _have(self, k, final=False):
-        return not self._missing(k, final)
+        return next(self._pending(k, final), None) is None
+
+    def _missing(self, k, final=False):
+        """What dynamics still waits for, as text for the abort reason."""
+        return [f"{TOPICS[key].name} (step {need}) from node '{producer_of(key)}'"
+                for key, need in self._pending(k, final)]
 
     # ------------------------------------------------------------------ lockstep
     def _publish_step(self):
