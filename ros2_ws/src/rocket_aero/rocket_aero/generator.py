@@ -24,6 +24,7 @@ import numpy as np
 from rocket_core.geometry import FinPlanform, Outline
 
 from .database import AeroDatabase
+from .supersonic import body_normal_force_distribution, fin_supersonic_slope
 
 GAMMA = 1.4
 # NASA TR-R-100 von Karman (Haack C=0) nose pressure drag at fineness 3 (physics-notes 5.3)
@@ -73,13 +74,10 @@ def _fin_cna_sub(m, fins: FinPlanform, a_ref):
     return 2.0 * math.pi * (s2 / a_ref) / (1.0 + math.sqrt(1.0 + (beta * s2 / (fins.area * gc)) ** 2))
 
 
-def _fin_cna_sup(m, fins: FinPlanform, a_ref, alpha=0.0):
-    """Busemann third-order normal force slope per fin, both surfaces (tip cone dropped)."""
-    b2 = m * m - 1.0
-    beta = math.sqrt(b2)
-    k1 = 2.0 / beta
-    k3 = ((GAMMA + 1) * m ** 8 + (2 * GAMMA ** 2 - 7 * GAMMA - 5) * m ** 6 + 10 * (GAMMA + 1) * m ** 4 + 8) / (6 * beta ** 7)
-    return (fins.area / a_ref) * 2.0 * (k1 + k3 * alpha * alpha)
+def _fin_cna_sup(m, fins: FinPlanform, a_ref):
+    """Linear thin-wing theory per fin, both surfaces (rocket_aero.supersonic)."""
+    return (fins.area / a_ref) * fin_supersonic_slope(m, fins.span, fins.root_chord, fins.tip_chord,
+                                                      fins.sweep_length)
 
 
 def _hermite(x, x0, x1, y0, y1, d0, d1):
@@ -90,9 +88,15 @@ def _hermite(x, x0, x1, y0, y1, d0, d1):
     return h00 * y0 + h10 * h * d0 + h01 * y1 + h11 * h * d1
 
 
+FIN_BLEND = (0.9, 1.1)
+
+
 def fin_cna_single(m, fins: FinPlanform, a_ref):
-    """Normal-force slope of one fin [1/rad on A_ref] across Mach, transonic cubic blend 0.9-1.5."""
-    lo, hi, e = 0.9, 1.5, 1e-4
+    """Normal-force slope of one fin [1/rad on A_ref] across Mach, transonic cubic blend 0.9-1.1.
+
+    Both branches tend to slender-wing theory at Mach 1; the blend matches value and slope at its ends.
+    """
+    (lo, hi), e = FIN_BLEND, 1e-4
     if m <= lo:
         return _fin_cna_sub(m, fins, a_ref)
     if m >= hi:
@@ -172,7 +176,23 @@ class Generator:
 
     # ------------------------------------------------------------------ normal force
     def components(self, m):
-        """[(name, CN_alpha [1/rad], x_cp [m])] of the linear normal-force terms at Mach m."""
+        """[(name, CN_alpha [1/rad], x_cp [m])] of the linear normal-force terms at Mach m.
+
+        Body: slender-body (Barrowman) terms below Mach 1, linearised supersonic theory above
+        (rocket_aero.supersonic), split into nose, cylinder (carry-over) and boattail.
+        """
+        comps = list(self._body_components(m))
+        f = self.fins
+        kt = 1.0 + f.body_radius / (f.span + f.body_radius)
+        n = f.count
+        mult = (n / 2.0 if n >= 3 else 1.0) * {5: 0.948, 6: 0.913, 7: 0.854, 8: 0.810}.get(n, 1.0)
+        cna_f = kt * mult * fin_cna_single(m, f, self.a_ref)
+        x_f = f.root_le_x + f.mac_le_x + fin_cp_fraction(m, f) * f.mac
+        comps.append(("fins", cna_f, x_f))
+        return comps
+
+    @cached_property
+    def _slender_body(self):
         o, a_ref = self.out, self.a_ref
         x, r = o.segment("nose")
         area = np.pi * r ** 2
@@ -185,14 +205,44 @@ class Generator:
             lb = o.boattail_length
             comps.append(("boattail", 2.0 * (ab[-1] - ab[0]) / a_ref,
                           xb[0] + (lb * ab[-1] - vb) / (ab[-1] - ab[0])))
-        f = self.fins
-        kt = 1.0 + f.body_radius / (f.span + f.body_radius)
-        n = f.count
-        mult = (n / 2.0 if n >= 3 else 1.0) * {5: 0.948, 6: 0.913, 7: 0.854, 8: 0.810}.get(n, 1.0)
-        cna_f = kt * mult * fin_cna_single(m, f, a_ref)
-        x_f = f.root_le_x + f.mac_le_x + fin_cp_fraction(m, f) * f.mac
-        comps.append(("fins", cna_f, x_f))
-        return comps
+        return tuple(comps)
+
+    def body_distribution(self, m):
+        """(x [m], dC_N,alpha/dx [1/(rad m)]) along the body at Mach m > 1 (linear theory), cached."""
+        key = round(float(m), 9)
+        cache = self.__dict__.setdefault("_dist_cache", {})
+        if key not in cache:
+            x = np.linspace(0.0, self.out.length, 6001)
+            cache[key] = body_normal_force_distribution(x, self.out.r(x), m, self.a_ref)
+        return cache[key]
+
+    def _body_distribution_or_none(self, m):
+        """The linear-theory distribution above Mach 1, None below or where the outline is too steep."""
+        if m <= 1.0:
+            return None
+        try:
+            return self.body_distribution(m)
+        except ValueError:
+            return None
+
+    def _body_components(self, m):
+        """Linear-theory body terms; slender-body ones where the outline is too steep for it."""
+        dist = self._body_distribution_or_none(m)
+        if dist is None:
+            return self._slender_body
+        xs, dcn = dist
+        o = self.out
+        edges = [("nose", 0.0, o.nose_length), ("body", o.nose_length, o.nose_length + o.body_length)]
+        if o.boattail_length > 0:
+            edges.append(("boattail", o.nose_length + o.body_length, o.length))
+        out = []
+        for name, a, b in edges:
+            sel = (xs >= a) & (xs <= b)
+            cn = float(np.trapezoid(dcn[sel], xs[sel]))
+            mom = float(np.trapezoid(dcn[sel] * xs[sel], xs[sel]))
+            # x_cp = moment / C_N keeps the moment exact even where a segment's C_N is small
+            out.append((name, cn, mom / cn if cn != 0.0 else 0.5 * (a + b)))
+        return out
 
     @cached_property
     def _body_lift(self):
@@ -272,8 +322,14 @@ class Generator:
     def damping(self, m, x_cg):
         """(C_mq, C_lp): pitch damping about the CG and fin roll damping, per unit rate d/2V."""
         cmq = 0.0
-        for _, cna, x in self.components(m):
+        dist = self._body_distribution_or_none(m)
+        for name, cna, x in self.components(m):
+            if dist is not None and name != "fins":
+                continue
             cmq -= 2.0 * cna * ((x - x_cg) / self.d) ** 2
+        if dist is not None:    # the body's lift spread along it: its second moment about the CG
+            xs, dcn = dist
+            cmq -= 2.0 * float(np.trapezoid(dcn * ((xs - x_cg) / self.d) ** 2, xs))
         f = self.fins
         y, c, _, dy = f.strips(200)
         if m < 0.9:

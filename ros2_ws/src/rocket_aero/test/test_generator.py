@@ -5,6 +5,7 @@ from pathlib import Path
 import pytest
 
 from rocket_aero.generator import Generator, fin_cna_single
+from rocket_aero.supersonic import fin_supersonic_slope
 from rocket_core.config import load_config
 from rocket_core.geometry import FinPlanform
 from rocket_dynamics.mass import MassModel
@@ -40,11 +41,51 @@ def test_barrowman_fin_slope_subsonic_hand_calculation(gen):
     assert fin_cna_single(0.3, f, a_ref) == pytest.approx(hand, rel=1e-9)
 
 
+def _ellipe_as(k2):
+    """Complete elliptic integral E, parameter k^2: Abramowitz & Stegun 17.3.35 (error < 4e-5)."""
+    m1 = 1.0 - k2
+    return (1 + 0.4630151 * m1 + 0.1077812 * m1 ** 2) + (0.2452727 * m1 + 0.0412496 * m1 ** 2) * math.log(1 / m1)
+
+
 @pytest.mark.parametrize("mach", [2.0, 2.6])
 def test_supersonic_fin_slope_within_5_percent_of_linear_theory(gen, mach):
+    """4/beta on the fin area times the planform factor of thin-wing theory.
+
+    The Ad Astra II fins' leading edge (62.2 deg) is subsonic below Mach 2.145: there the
+    factor is the delta wing's pi m / (2 E(sqrt(1 - m^2))), m = beta cot(Lambda_LE)
+    (Puckett and Stewart); above, 1 (Ackeret).
+    """
     f, a_ref = gen.fins, gen.a_ref
-    linear = 4.0 / math.sqrt(mach * mach - 1.0) * f.area / a_ref
+    beta = math.sqrt(mach * mach - 1.0)
+    m = beta * 0.195 / 0.370
+    factor = math.pi * m / (2 * _ellipe_as(1 - m * m)) if m < 1 else 1.0
+    if mach == 2.0:
+        assert 0.9 < factor < 0.97          # the subsonic-leading-edge case
+    linear = 4.0 / beta * factor * f.area / a_ref
     assert fin_cna_single(mach, f, a_ref) == pytest.approx(linear, rel=0.05)
+
+
+def test_delta_wing_with_subsonic_leading_edge_matches_the_conical_solution():
+    # Mach 2 and m = beta cot(Lambda) = 1/sqrt(2): C_L,alpha = 2 pi cot(Lambda) / E, E(1/2) = 1.3506438810 (A&S Table 17.1)
+    beta = math.sqrt(3.0)
+    cot = (1 / math.sqrt(2)) / beta
+    span, root = 1.0, 1.0 / cot
+    slope = fin_supersonic_slope(2.0, span, root, 0.0, root)
+    assert slope == pytest.approx(2 * math.pi * cot / 1.3506438810, rel=1e-9)
+    # sonic leading edge: 4 / beta (Ackeret); Mach -> 1: slender-wing theory pi AR / 2 = 2 pi cot
+    m_sonic = math.sqrt(1 + (root / span) ** 2)
+    assert fin_supersonic_slope(m_sonic * (1 + 1e-9), span, root, 0.0, root) == pytest.approx(
+        4 / math.sqrt(m_sonic ** 2 - 1), rel=1e-6)
+    assert fin_supersonic_slope(1.0 + 1e-9, span, root, 0.0, root) == pytest.approx(2 * math.pi * cot, rel=1e-4)
+
+
+def test_clipped_fin_meets_slender_wing_theory_at_mach_one(gen):
+    # slender-wing lift goes with the span squared: per fin pi s^2 / A_ref, from both sides of Mach 1
+    f, a_ref = gen.fins, gen.a_ref
+    slender = math.pi * 0.195 ** 2 / a_ref
+    from rocket_aero.generator import _fin_cna_sub, _fin_cna_sup
+    assert _fin_cna_sub(1.0 - 1e-9, f, a_ref) == pytest.approx(slender, rel=1e-3)
+    assert _fin_cna_sup(1.0 + 1e-9, f, a_ref) == pytest.approx(slender, rel=1e-3)
 
 
 def test_vehicle_cp_matches_hand_barrowman_subsonic(gen):
