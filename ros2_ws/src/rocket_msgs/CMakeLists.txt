@@ -8,6 +8,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/RocketState.msg"
   "msg/Environment.msg"
   "msg/AeroLoads.msg"
+  "msg/AeroelasticState.msg"
   "msg/RecoveryLoads.msg"
   "msg/FlightEvent.msg"
   "msg/StepAck.msg"

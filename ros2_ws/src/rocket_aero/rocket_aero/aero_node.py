@@ -1,30 +1,36 @@
-"""aero node: aerodynamic loads and the coefficient set for the state and environment of step k."""
+"""aero node: aerodynamic loads, the coefficient set and the aeroelastic state for step k."""
 from __future__ import annotations
 
 import sys
 
-from rocket_msgs.msg import AeroLoads, Environment, RocketState
+from rocket_msgs.msg import AeroelasticState, AeroLoads, Environment, RocketState
 
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import Participant, spin_node
 from rocket_dynamics.mass import MassModel
 from rocket_dynamics.motor import load_motor
 
+from .aeroelastic import AeroelasticModel
 from .model import AeroModel
 
 
 class AeroNode(Participant):
     def __init__(self):
-        super().__init__("aero", {"state": RocketState, "environment": Environment}, {"aero_loads": AeroLoads})
+        super().__init__("aero", {"state": RocketState, "environment": Environment},
+                         {"aero_loads": AeroLoads, "aeroelastic": AeroelasticState})
         v = self.cfg.vehicle
         motor = load_motor(self.cfg.resolve(v.motor.eng_file),
                            self.cfg.resolve(v.motor.rse_file) if v.motor.rse_file else None)
-        self.model = AeroModel(self.cfg, MassModel(v, motor))
+        mass = MassModel(v, motor)
+        self.model = AeroModel(self.cfg, mass)
+        self.elastic = AeroelasticModel(self.cfg, mass)
 
     def on_step(self, step, msgs):
         state = cv.state_from_msg(msgs["state"], self.dt)
         env = cv.env_from_msg(msgs["environment"], self.dt)
-        self.publish("aero_loads", cv.aero_to_msg(self.model.step(state, env)))
+        aero, elastic = self.elastic.step(state, self.model.step(state, env))
+        self.publish("aero_loads", cv.aero_to_msg(aero))
+        self.publish("aeroelastic", cv.elastic_to_msg(elastic))
 
 
 def main():

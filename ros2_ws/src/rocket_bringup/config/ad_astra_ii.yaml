@@ -109,6 +109,14 @@ aero:
   alpha_points_deg: [0.0, 1.2, 2.4, 4.0]   # Section 3.3 incidences, extended to 4 deg
   mass_points: 16                # moment tables across 16 CG positions (Section 2.3.2)
 
+structure:                       # beam FE model, modes and aeroelastic coupling (rocket_aero README)
+  element_size_m: 0.03           # converged: f1 to 1e-5 (mesh table in the rocket_aero README)
+  modes: 4                       # elastic modes retained per bending plane
+  basis_size: 8                  # SVD basis over the burn (eqs 41-43)
+  snapshots: 8
+  damping_ratio: 0.02            # ASSUMED: 1-3 % is typical of composite airframes
+  coupling: one_way              # the paper's Section 2.8: deformed-shape loads fed into the flight
+
 recovery:
   drogue:
     type: disk_gap_band          # Section 3.4

@@ -6,6 +6,7 @@
   rocket-twin summary  FILE.mcap                                         summary of a recorded run
   rocket-twin replay   FILE.mcap [--rate R]                              republish a recorded run (R x sim time, 0 = fast)
   rocket-twin aero     [--config FILE] [--out DIR] [--save-db FILE]      the aero database's figure set (PNG), or save it
+  rocket-twin structure [--config FILE] [--out DIR] [--no-flights]      modes, SVD basis, model updating, nose deflection
 """
 from __future__ import annotations
 
@@ -81,6 +82,10 @@ def main(argv=None) -> int:
     p.add_argument("--config", type=Path, default=None)
     p.add_argument("--out", type=Path, default=Path("docs/figures/aero"))
     p.add_argument("--save-db", type=Path, default=None, help="write the database in the documented file format")
+    p = sub.add_parser("structure")
+    p.add_argument("--config", type=Path, default=None)
+    p.add_argument("--out", type=Path, default=Path("docs/figures/structure"))
+    p.add_argument("--no-flights", action="store_true", help="skip the six in-process flights of the deflection study")
     p = sub.add_parser("replay")
     p.add_argument("mcap", type=Path)
     p.add_argument("--rate", type=float, default=1.0, help="multiple of recorded sim time; 0 = as fast as possible")
@@ -129,6 +134,12 @@ def main(argv=None) -> int:
         return 0
     if args.cmd == "aero":
         return _aero(cfg, args, models)
+    if args.cmd == "structure":
+        from .structure_report import format_report, structure_report
+        rep = structure_report(cfg, models.dynamics.mass, args.out, models, flights=not args.no_flights)
+        print(format_report(rep))
+        print(f"figures and structure_report.json in {args.out}")
+        return 0
     from .inprocess import run_inprocess
     res = run_inprocess(cfg, mode=args.mode, models=models)
     s = summarize(res)

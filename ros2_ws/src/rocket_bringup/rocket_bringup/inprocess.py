@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from rocket_aero.aeroelastic import AeroelasticModel
 from rocket_aero.model import AeroModel
 from rocket_core import frames
 from rocket_core.loadmodel import parachute_force
@@ -26,6 +27,7 @@ class Models:
         self.dynamics = DynamicsModel(cfg)
         self.environment = EnvironmentModel(cfg)
         self.aero = AeroModel(cfg, self.dynamics.mass)
+        self.aeroelastic = AeroelasticModel(cfg, self.dynamics.mass)
         self.recovery = RecoveryModel(cfg)
         self.sensor = SensorModel(cfg, self.dynamics.earth.omega)
 
@@ -34,13 +36,17 @@ class Monolithic:
     """Loads evaluated from the models at every RK4 stage (the co-simulation reference).
 
     Atmosphere, mean wind, aero and parachute drag are evaluated at the stage; the
-    stochastic parts (gust, turbulence) are the exchange step's, as in the graph.
+    stochastic parts (gust, turbulence) and the aeroelastic increments are the exchange
+    step's, as in the graph.
     """
 
-    def __init__(self, models, chute, env_k):
+    def __init__(self, models, chute, env_k, elastic=None):
         self.m = models
         self.chute = chute
         self.env_k = env_k
+        fed = elastic is not None and elastic.coupling != "none"
+        self.df = elastic.delta_force_body if fed else (0.0, 0.0, 0.0)
+        self.dm = elastic.delta_moment_body if fed else (0.0, 0.0, 0.0)
         self.h0 = models.cfg.launch.altitude_m
 
     def __call__(self, t, y, c_be, mp):
@@ -52,7 +58,8 @@ class Monolithic:
         va = env.air_body(frames.rotate_t(c_be, (y[3] - wind[0], y[4] - wind[1], y[5] - wind[2])))
         f, m, _, _, _ = self.m.aero.evaluate(va, env.air_rates(y[10:13]), mp.mass, self.m.dynamics.thrust(t), env)
         p = parachute_force(self.chute, t, va, env.density)
-        return (f[0] + p[0], f[1] + p[1], f[2] + p[2]), m
+        df, dm = self.df, self.dm
+        return (f[0] + p[0] + df[0], f[1] + p[1] + df[1], f[2] + p[2] + df[2]), (m[0] + dm[0], m[1] + dm[1], m[2] + dm[2])
 
 
 def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | None = None):
@@ -62,7 +69,7 @@ def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | No
     ----------
     cfg : MissionConfig
     mode : 'lockstep' or 'monolithic'
-    on_step : callable(k, state, env, aero, rec, sensors, events), optional
+    on_step : callable(k, state, env, aero, rec, sensors, events, elastic), optional
         Called once per exchange step with every model output of that step.
 
     Returns
@@ -78,16 +85,16 @@ def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | No
     while True:
         vs = dyn.observe(s)                          # 1
         env = m.environment.step(vs)                 # 2
-        aero = m.aero.step(vs, env)                  # 3
+        aero, elastic = m.aeroelastic.step(vs, m.aero.step(vs, env))   # 3
         rs, rec, ev_r = m.recovery.step(rs, vs, env)  # 4
         sens = m.sensor.step(vs)                     # 5
         events = pending + ev_r
         rec_rows.add(vs, aero)
         rec_rows.events.extend(events)
         if on_step is not None:
-            on_step(s.step, vs, env, aero, rec, sens, events)
+            on_step(s.step, vs, env, aero, rec, sens, events, elastic)
         if dyn.finished(s):
             break
-        loads = Monolithic(m, rec.chute, env) if mode == "monolithic" else None
+        loads = Monolithic(m, rec.chute, env, elastic) if mode == "monolithic" else None
         s, pending = dyn.advance(s, aero, rec, env, loads=loads)   # 7
     return rec_rows.result(final_state=s.y, seed=cfg.mission.seed, config_name=cfg.mission.name)

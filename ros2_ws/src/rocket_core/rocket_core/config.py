@@ -16,6 +16,7 @@ from pydantic import Field, ValidationError, field_validator, model_validator
 
 from .config_base import ConfigError, _Strict  # noqa: F401  (ConfigError is part of this module's API)
 from .config_environment import EnvironmentCfg, GustCfg, Mil310Cfg, TurbulenceCfg, WindCfg  # noqa: F401
+from .config_structure import StructureCfg
 
 
 class MissionCfg(_Strict):
@@ -272,6 +273,7 @@ class MissionConfig(_Strict):
     environment: EnvironmentCfg = EnvironmentCfg()
     vehicle: VehicleCfg
     aero: AeroCfg
+    structure: StructureCfg = StructureCfg()
     recovery: RecoveryCfg = RecoveryCfg()
     sensors: SensorsCfg
     recorder: RecorderCfg = RecorderCfg()
@@ -285,6 +287,18 @@ class MissionConfig(_Strict):
             raise ValueError(
                 f"sensors.gnss.rate_hz = {self.sensors.gnss.rate_hz}: its period must be a whole multiple of "
                 f"mission.exchange_step_s = {self.mission.exchange_step_s} s")
+        return self
+
+    @model_validator(mode="after")
+    def _joints_on_the_vehicle(self):
+        length = self.vehicle.length_m
+        for i, j in enumerate(self.structure.joints):
+            if not 0.0 < j.position_from_nose_m < length:
+                raise ValueError(f"structure.joints[{i}].position_from_nose_m = {j.position_from_nose_m} m: "
+                                 f"accepted strictly between 0 and the vehicle length {length:.4f} m")
+        mu = self.structure.model_update
+        if mu is not None and "joint_stiffness" in mu.parameters and not self.structure.joints:
+            raise ValueError("structure.model_update fits joint_stiffness but structure.joints is empty")
         return self
 
     def resolve(self, relative: str) -> Path:

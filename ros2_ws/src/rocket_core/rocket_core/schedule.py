@@ -6,7 +6,7 @@ order. Per step k:
 
     1. dynamics        -> /clock = t_k, /rocket/state (k), events
     2. environment     (state k)                          -> /rocket/environment (k)
-    3. aero            (state k, environment k)           -> /rocket/aero_loads (k)
+    3. aero            (state k, environment k)           -> /rocket/aero_loads (k), /rocket/aeroelastic (k)
     4. recovery        (state k, environment k)           -> /rocket/recovery_loads (k), events
     5. virtual_sensor  (state k)                          -> /imu/data, /gnss/fix, /ground_truth/odom, ack (k)
     6. recorder        every topic                        -> ack (k) once state k is in
@@ -61,6 +61,7 @@ TOPICS = {
                          ("dynamics", "aero", "recovery"), "lockstep", True),
     "aero_loads": Topic("/rocket/aero_loads", "rocket_msgs/msg/AeroLoads", ("aero",), ("dynamics",),
                         "lockstep", True),
+    "aeroelastic": Topic("/rocket/aeroelastic", "rocket_msgs/msg/AeroelasticState", ("aero",), (), "sensor", True),
     "recovery_loads": Topic("/rocket/recovery_loads", "rocket_msgs/msg/RecoveryLoads", ("recovery",),
                             ("dynamics",), "lockstep", True),
     "imu": Topic("/imu/data", "sensor_msgs/msg/Imu", ("virtual_sensor",), (), "sensor", True),

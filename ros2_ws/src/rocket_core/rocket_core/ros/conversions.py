@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 from builtin_interfaces.msg import Time
-from rocket_msgs.msg import AeroLoads, Environment, FlightEvent, RecoveryLoads, RocketState, StepAck
+from rocket_msgs.msg import AeroelasticState, AeroLoads, Environment, FlightEvent, RecoveryLoads, RocketState, StepAck
 
 from rocket_core.loadmodel import AeroCoefficients, ParachuteLoad
 from rocket_core.types import AeroOutput, EnvironmentSample, FlightEvent as Event, RecoveryOutput, VehicleState
@@ -120,6 +120,21 @@ def aero_from_msg(m: AeroLoads, dt: float) -> AeroOutput:
                          **{k: getattr(m, k) for k in _COEF})
     return AeroOutput(m.step * dt, m.step, _t(m.force_body_frd_n), _t(m.moment_body_frd_nm), m.airspeed_mps,
                       m.dynamic_pressure_pa, c)
+
+
+def elastic_to_msg(e) -> AeroelasticState:
+    """rocket_aero.aeroelastic.ElasticOutput -> rocket_msgs/AeroelasticState."""
+    m = _stepped(AeroelasticState, e.t, e.step, "base_link_frd")
+    m.coupling = e.coupling
+    m.frequencies_hz = list(e.frequencies_hz)
+    m.modal_pitch, m.modal_pitch_rate = list(e.eta_pitch), list(e.eta_pitch_rate)
+    m.modal_yaw, m.modal_yaw_rate = list(e.eta_yaw), list(e.eta_yaw_rate)
+    m.nose_tip_deflection_body_frd_m = _a(e.nose_tip_body)
+    m.nose_tip_deflection_m = e.nose_tip_deflection
+    m.delta_cn, m.delta_cm, m.delta_cy, m.delta_cn_yaw = e.delta_cn, e.delta_cm, e.delta_cy, e.delta_cn_yaw
+    m.delta_force_body_frd_n = _a(e.delta_force_body)
+    m.delta_moment_body_frd_nm = _a(e.delta_moment_body)
+    return m
 
 
 def recovery_to_msg(r: RecoveryOutput) -> RecoveryLoads:
