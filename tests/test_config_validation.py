@@ -91,3 +91,20 @@ def test_bad_sounding_file_is_refused_at_load_naming_line_and_field(tmp_path, de
     d["environment"]["wind"] = {"model": "sounding"}
     msg = refuse(d, default_config_path)
     assert "environment.sounding_file:" in msg and "sonde.txt:3: expected 3 fields" in msg
+
+
+@pytest.mark.parametrize("structure,expect", [
+    ({"basis_size": 2, "modes": 4}, "basis_size = 2 must be at least modes = 4"),
+    ({"damping_ratio": 1.2}, "structure.damping_ratio = 1.2"),
+    ({"coupling": "both"}, "structure.coupling = 'both'"),
+    ({"joints": [{"position_from_nose_m": 3.5, "stiffness_nm_per_rad": 1e4}]},
+     "structure.joints[0].position_from_nose_m = 3.5 m"),
+    ({"model_update": {"targets_hz": [11.952], "parameters": ["joint_stiffness"]}},
+     "fits joint_stiffness but structure.joints is empty"),
+    ({"model_update": {"targets_hz": [40.0, 12.0], "parameters": ["modulus_scale"]}},
+     "ascending order"),
+])
+def test_bad_structure_section_is_refused(default_config_path, structure, expect):
+    d = base(default_config_path)
+    d["structure"].update(structure)
+    assert expect in refuse(d, default_config_path)

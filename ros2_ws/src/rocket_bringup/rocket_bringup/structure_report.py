@@ -93,6 +93,7 @@ def svd_study(cfg, mm, out_dir, plt):
     ax[0].set(xlabel="burn time [s]", ylabel="frequency [Hz]", title="elastic frequencies (dots: SVD basis)")
     ax[1].set(xlabel="burn time [s]", ylabel="correlation R [-]", title="eq. 52: exact mode vs fully fuelled")
     ax[2].set(xlabel="burn time [s]", ylabel="correlation [-]", title="SVD basis vs exact mode")
+    ax[2].ticklabel_format(useOffset=False)
     for a in ax:
         a.grid(alpha=0.3)
         a.legend(fontsize=8)
@@ -183,8 +184,11 @@ def flight_study(cfg, out_dir, plt, run_inprocess, models):
     for n, label in enumerate(("nominal", "moderate turbulence")):
         s1, r1 = runs[(label, "one_way")]
         asc = r1[:, 0] <= s1.apogee_time_s
-        ax[n].plot(r1[asc, 1], 1e6 * r1[asc, 3], lw=0.8, label="w (pitch plane, body z)")
-        ax[n].plot(r1[asc, 1], 1e6 * r1[asc, 2], lw=0.8, label="v (yaw plane, body y)")
+        r = r1[asc]
+        top = int(np.argmax(r[:, 1]))            # burn and climb to max Mach, then the coast down in Mach
+        for part, sl, style in (("to max Mach", slice(0, top + 1), "-"), ("coast", slice(top, None), "--")):
+            ax[n].plot(r[sl, 1], 1e6 * r[sl, 3], style, color="C0", lw=0.8, label=f"w (pitch plane, body z), {part}")
+            ax[n].plot(r[sl, 1], 1e6 * r[sl, 2], style, color="C1", lw=0.8, label=f"v (yaw plane, body y), {part}")
         for m_ in (0.8, 1.2):
             ax[n].axvline(m_, color="grey", ls=":", lw=0.8)
         ax[n].set(xlabel="Mach number [-]", ylabel="nose-tip elastic deflection [um]",
