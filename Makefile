@@ -13,7 +13,7 @@ CONFIG ?= $(WS)/src/rocket_bringup/config/ad_astra_ii.yaml
 .PHONY: setup build run fly test test-fast bench clean
 
 setup: $(STAMP)
-$(STAMP): requirements/ros.txt requirements/python.txt tools/setup_venv.sh
+$(STAMP): requirements/ros.txt requirements/python.txt requirements/no-deps.txt tools/setup_venv.sh
 	./tools/setup_venv.sh
 
 build: $(BUILD)

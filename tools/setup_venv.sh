@@ -11,6 +11,10 @@ fi
 "$VENV/bin/python" -m pip install -q --upgrade pip >/dev/null 2>&1 || true
 "$VENV/bin/python" -m pip install -q -r requirements/ros.txt -r requirements/python.txt \
   2> >(grep -v "^WARNING: Location" >&2)
+# allantools (Allan deviation in the sensor tests) declares numpydoc/Sphinx as install
+# requirements although it needs only numpy and scipy at run time: install it alone.
+"$VENV/bin/python" -m pip install -q --no-deps -r requirements/no-deps.txt \
+  2> >(grep -v "^WARNING: Location" >&2)
 # The wheels' exported CMake targets name the include dirs of the machine that built
 # them; rewrite them (inside the venv only) to this interpreter's.
 INC=$("$VENV/bin/python" -c "import sysconfig; print(sysconfig.get_paths()['include'])")

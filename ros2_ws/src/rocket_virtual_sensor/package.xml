@@ -11,6 +11,10 @@
   <exec_depend>rocket_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>rocket_aero</exec_depend>
+  <exec_depend>rocket_dynamics</exec_depend>
+  <exec_depend>rocket_env</exec_depend>
   <test_depend>python3-pytest</test_depend>
   <export>
     <build_type>ament_python</build_type>

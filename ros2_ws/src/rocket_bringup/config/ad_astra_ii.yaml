@@ -136,16 +136,62 @@ recovery:
     deploy_altitude_m: 450.0     # above the launch site
     deploy_delay_s: 0.0
 
-sensors:
-  imu:
+sensors:                         # parts and sources of every value: rocket_virtual_sensor/README.md
+  imu:                           # TDK InvenSense ICM-42688-P (datasheet DS-000347 rev 1.8)
     frame_id: imu_link
-    accel_noise_density_mps2_per_rthz: 6.9e-4  # ICM-42688-P, 70 ug/rtHz
-    gyro_noise_density_radps_per_rthz: 4.9e-5  # ICM-42688-P, 2.8 mdps/rtHz
-  gnss:
+    rate_hz: 400.0               # 4 samples per exchange step
+    position_from_nose_m: 1.19   # avionics bay (Table 8), about 0.8 m ahead of the lift-off CG
+    radial_offset_m: [0.0, 0.0]
+    accel:
+      range: 156.9064            # +-16 g full scale
+      resolution_bits: 16
+      noise_density: 6.9e-4      # 70 ug/rtHz
+      bias_turn_on_sigma: 0.098  # zero-g offset tolerance +-20 mg read as 2 sigma
+      bias_instability: 4.0e-4   # ASSUMED: about 40 ug, typical Allan floor of this class
+      bias_correlation_time_s: 100.0
+      scale_factor_ppm: [5000.0, -3000.0, 2000.0]   # sensitivity tolerance +-0.5 %, x at the limit
+      misalignment_mrad: [8.0, -6.0, 5.0]           # cross-axis sensitivity +-2 %
+    gyro:
+      range: 34.9066             # +-2000 dps
+      resolution_bits: 16
+      noise_density: 4.9e-5      # 2.8 mdps/rtHz
+      bias_turn_on_sigma: 4.4e-3 # zero-rate offset +-0.5 dps read as 2 sigma
+      bias_instability: 2.4e-5   # ASSUMED: 5 deg/h, typical Allan floor of this class
+      bias_correlation_time_s: 100.0
+      scale_factor_ppm: [2000.0, -1500.0, 1000.0]   # sensitivity tolerance +-0.5 %
+      misalignment_mrad: [4.0, -3.0, 3.0]           # cross-axis sensitivity +-1.25 %
+      g_sensitivity: 1.7e-4      # ASSUMED: 0.1 dps/g, typical of MEMS gyros
+  gnss:                          # u-blox NEO-M9N class (datasheet UBX-19014285), CoCom limits
     frame_id: gnss_link
     rate_hz: 10.0
-    horizontal_sigma_m: 1.5
+    latency_s: 0.05              # ASSUMED: solution latency of this class
+    horizontal_sigma_m: 1.5      # CEP 1.5 m
     vertical_sigma_m: 3.0
+    velocity_sigma_mps: 0.05     # velocity accuracy 0.05 m/s
+    export_limits: {altitude_m: 18000.0, speed_mps: 515.0, logic: or}
+    max_acceleration_mps2: 200.0 # ASSUMED high-dynamics receiver; the NEO-M9N's 4 g would lose lock all boost
+    reacquisition_s: 1.0         # reacquisition 1 s
+  baro:                          # TE MS5611-01BA03 at OSR 4096
+    frame_id: baro_link
+    rate_hz: 50.0
+    noise_pa: 1.2                # 0.012 mbar RMS
+    lag_s: 0.05                  # ASSUMED static-port lag
+    resolution_pa: 1.2
+  mag:                           # ST LIS3MDL at +-4 gauss; field: WMM2025 (pygeomag)
+    frame_id: mag_link
+    rate_hz: 50.0
+    date_decimal_year: 2026.95
+    noise_t: 3.2e-7              # 3.2 mgauss RMS
+    hard_iron_t: [2.0e-6, -1.0e-6, 0.5e-6]          # ASSUMED installation offsets
+    soft_iron: [[1.02, 0.01, 0.0], [0.01, 0.98, 0.0], [0.0, 0.0, 1.0]]   # ASSUMED
+  navigation:
+    enabled: true
+    rate_hz: 50.0
+    use_baro: true
+    use_mag: true
+    use_model: true
+    process_noise_scale: 3.0
+    initial_attitude_sigma_deg: 0.2
 
 recorder:
   output_dir: runs

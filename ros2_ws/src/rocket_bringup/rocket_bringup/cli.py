@@ -7,6 +7,7 @@
   rocket-twin replay   FILE.mcap [--rate R]                              republish a recorded run (R x sim time, 0 = fast)
   rocket-twin aero     [--config FILE] [--out DIR] [--save-db FILE]      the aero database's figure set (PNG), or save it
   rocket-twin structure [--config FILE] [--out DIR] [--no-flights]      modes, SVD basis, model updating, nose deflection
+  rocket-twin navigation [--config FILE] [--mcap FILE] [--out DIR]      EKF and dead reckoning against the truth
 """
 from __future__ import annotations
 
@@ -61,6 +62,31 @@ def _aero(cfg, args, m) -> int:
     return 0
 
 
+def _navigation(cfg, args, models) -> int:
+    from rocket_virtual_sensor.evaluation import format_table
+    from .nav_eval import evaluate, from_mcap, live
+    if args.mcap is not None:
+        if not args.mcap.is_file():
+            print(f"navigation: {args.mcap}: file not found", file=sys.stderr)
+            return 2
+        try:
+            data = from_mcap(args.mcap, cfg.sensors.gnss.latency_s)
+        except ValueError as exc:
+            print(f"navigation: {exc}", file=sys.stderr)
+            return 2
+        title = f"{args.mcap.name}"
+    else:
+        if not cfg.sensors.navigation.enabled:
+            print("navigation: sensors.navigation.enabled is false in the config", file=sys.stderr)
+            return 2
+        data = live(cfg, models)
+        title = f"{cfg.mission.name} (live, in process)"
+    rows = evaluate(*data, args.out, title)
+    print(format_table(rows))
+    print(f"figures and navigation.json in {args.out}")
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="rocket-twin", description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -86,6 +112,10 @@ def main(argv=None) -> int:
     p.add_argument("--config", type=Path, default=None)
     p.add_argument("--out", type=Path, default=Path("docs/figures/structure"))
     p.add_argument("--no-flights", action="store_true", help="skip the six in-process flights of the deflection study")
+    p = sub.add_parser("navigation")
+    p.add_argument("--config", type=Path, default=None)
+    p.add_argument("--mcap", type=Path, default=None, help="evaluate a recorded run instead of flying one live")
+    p.add_argument("--out", type=Path, default=Path("docs/figures/navigation"))
     p = sub.add_parser("replay")
     p.add_argument("mcap", type=Path)
     p.add_argument("--rate", type=float, default=1.0, help="multiple of recorded sim time; 0 = as fast as possible")
@@ -123,6 +153,8 @@ def main(argv=None) -> int:
     except ConfigError as exc:
         print(str(exc), file=sys.stderr)
         return 2
+    if args.cmd == "navigation" and args.mcap is not None:
+        return _navigation(cfg, args, None)
     from .launcher import preflight
     try:
         models = preflight(cfg)
@@ -134,6 +166,8 @@ def main(argv=None) -> int:
         return 0
     if args.cmd == "aero":
         return _aero(cfg, args, models)
+    if args.cmd == "navigation":
+        return _navigation(cfg, args, models)
     if args.cmd == "structure":
         from .structure_report import format_report, structure_report
         rep = structure_report(cfg, models.dynamics.mass, args.out, models, flights=not args.no_flights)

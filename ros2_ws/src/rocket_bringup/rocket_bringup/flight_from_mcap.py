@@ -9,16 +9,21 @@ from rosbags.highlevel import AnyReader
 from rocket_core.results import RowRecorder
 from rocket_core.types import FlightEvent
 
-TOPICS = ("/rocket/state", "/rocket/aero_loads", "/rocket/events")
+TOPICS = ("/rocket/state", "/rocket/aero_loads", "/rocket/events", "/imu/data")
 
 
 def _stamp(h) -> float:
     return h.stamp.sec + h.stamp.nanosec * 1e-9
 
 
-def flight_from_mcap(path: Path):
-    """FlightResult of the run recorded in `path` (one row per step with state and aero)."""
+def flight_from_mcap(path: Path, accel_range: float | None = None):
+    """FlightResult of the run recorded in `path` (one row per step with state and aero).
+
+    accel_range: the accelerometer's full scale [m/s^2]; with it, the IMU samples with an axis at
+    full scale are counted (``imu_saturated_samples``), else that count is -1.
+    """
     states, aeros, events = {}, {}, []
+    saturated = 0
     with AnyReader([Path(path)]) as reader:
         conns = [c for c in reader.connections if c.topic in TOPICS]
         for conn, _, raw in reader.messages(connections=conns):
@@ -27,6 +32,10 @@ def flight_from_mcap(path: Path):
                 states[msg.step] = msg
             elif conn.topic == "/rocket/aero_loads":
                 aeros[msg.step] = msg
+            elif conn.topic == "/imu/data":
+                a = msg.linear_acceleration
+                if accel_range is not None and max(abs(a.x), abs(a.y), abs(a.z)) >= accel_range * (1 - 1e-9):
+                    saturated += 1
             else:
                 events.append(FlightEvent(msg.name, _stamp(msg.header), msg.step, msg.value, msg.source_node))
     steps = sorted(set(states) & set(aeros))
@@ -44,7 +53,8 @@ def flight_from_mcap(path: Path):
     last = states[steps[-1]]
     final = tuple(last.position_ecef_m) + tuple(last.velocity_ecef_mps) + tuple(last.quaternion_body_to_ecef) + \
         tuple(last.omega_body_frd_radps)
-    return rec.result(final_state=tuple(float(v) for v in final))
+    return rec.result(final_state=tuple(float(v) for v in final),
+                      imu_saturated_samples=saturated if accel_range is not None else -1)
 
 
 def topic_counts(path: Path) -> dict:

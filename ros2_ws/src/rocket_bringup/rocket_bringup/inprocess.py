@@ -16,7 +16,7 @@ from rocket_core.results import RowRecorder
 from rocket_dynamics.model import DynamicsModel
 from rocket_env.model import EnvironmentModel
 from rocket_recovery.parachute import RecoveryModel
-from rocket_virtual_sensor.model import SensorModel
+from rocket_virtual_sensor.model import SensorModel, build_navigation
 
 
 class Models:
@@ -29,7 +29,7 @@ class Models:
         self.aero = AeroModel(cfg, self.dynamics.mass)
         self.aeroelastic = AeroelasticModel(cfg, self.dynamics.mass)
         self.recovery = RecoveryModel(cfg)
-        self.sensor = SensorModel(cfg, self.dynamics.earth.omega)
+        self.sensor = SensorModel(cfg, self.dynamics.earth.omega, build_navigation(cfg, self.dynamics.earth))
 
 
 class Monolithic:
@@ -87,7 +87,7 @@ def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | No
         env = m.environment.step(vs)                 # 2
         aero, elastic = m.aeroelastic.step(vs, m.aero.step(vs, env))   # 3
         rs, rec, ev_r = m.recovery.step(rs, vs, env)  # 4
-        sens = m.sensor.step(vs)                     # 5
+        sens = m.sensor.step(vs, env)                # 5
         events = pending + ev_r
         rec_rows.add(vs, aero)
         rec_rows.events.extend(events)
@@ -97,4 +97,5 @@ def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | No
             break
         loads = Monolithic(m, rec.chute, env, elastic) if mode == "monolithic" else None
         s, pending = dyn.advance(s, aero, rec, env, loads=loads)   # 7
-    return rec_rows.result(final_state=s.y, seed=cfg.mission.seed, config_name=cfg.mission.name)
+    return rec_rows.result(final_state=s.y, seed=cfg.mission.seed, config_name=cfg.mission.name,
+                           imu_saturated_samples=m.sensor.accel.saturated)

@@ -16,6 +16,7 @@ from pydantic import Field, ValidationError, field_validator, model_validator
 
 from .config_base import ConfigError, _Strict  # noqa: F401  (ConfigError is part of this module's API)
 from .config_environment import EnvironmentCfg, GustCfg, Mil310Cfg, TurbulenceCfg, WindCfg  # noqa: F401
+from .config_sensors import SensorsCfg
 from .config_structure import StructureCfg
 
 
@@ -239,28 +240,6 @@ class RecoveryCfg(_Strict):
     main: Optional[ParachuteCfg] = None
 
 
-class ImuCfg(_Strict):
-    frame_id: str = "imu_link"
-    accel_noise_density_mps2_per_rthz: float = Field(ge=0, le=1.0)
-    gyro_noise_density_radps_per_rthz: float = Field(ge=0, le=1.0)
-
-
-class GnssCfg(_Strict):
-    frame_id: str = "gnss_link"
-    rate_hz: float = Field(gt=0, le=100)
-    horizontal_sigma_m: float = Field(ge=0, le=1000)
-    vertical_sigma_m: float = Field(ge=0, le=1000)
-
-
-class SensorsCfg(_Strict):
-    imu: ImuCfg
-    gnss: GnssCfg
-
-    @model_validator(mode="after")
-    def _ok(self):
-        return self
-
-
 class RecorderCfg(_Strict):
     output_dir: str = "runs"
     chunk_size_bytes: int = Field(default=262144, ge=4096, le=64 * 2**20)
@@ -281,12 +260,19 @@ class MissionConfig(_Strict):
 
     @model_validator(mode="after")
     def _steps(self):
-        gnss_period = 1.0 / self.sensors.gnss.rate_hz
-        ratio = gnss_period / self.mission.exchange_step_s
-        if abs(ratio - round(ratio)) > 1e-6 or round(ratio) < 1:
-            raise ValueError(
-                f"sensors.gnss.rate_hz = {self.sensors.gnss.rate_hz}: its period must be a whole multiple of "
-                f"mission.exchange_step_s = {self.mission.exchange_step_s} s")
+        dt = self.mission.exchange_step_s
+        s = self.sensors
+        for name, rate in (("gnss", s.gnss.rate_hz), ("baro", s.baro.rate_hz), ("mag", s.mag.rate_hz),
+                           ("navigation", s.navigation.rate_hz)):
+            ratio = 1.0 / (rate * dt)
+            if abs(ratio - round(ratio)) > 1e-6 or round(ratio) < 1:
+                raise ValueError(
+                    f"sensors.{name}.rate_hz = {rate}: its period must be a whole multiple of "
+                    f"mission.exchange_step_s = {dt} s")
+        per_step = s.imu.rate_hz * dt
+        if abs(per_step - round(per_step)) > 1e-6 or round(per_step) < 1:
+            raise ValueError(f"sensors.imu.rate_hz = {s.imu.rate_hz}: accepted a whole number of samples per "
+                             f"exchange step of {dt} s (e.g. {1 / dt:g}, {2 / dt:g}, {4 / dt:g} Hz)")
         return self
 
     @model_validator(mode="after")

@@ -32,6 +32,7 @@ class FlightResult:
     seed: int = 0
     config_name: str = ""
     mach_clamped_steps: int = 0
+    imu_saturated_samples: int = -1          # -1: not known (no IMU record)
     extra: dict = field(default_factory=dict)
 
 
@@ -90,6 +91,7 @@ class Summary:
     flight_time_s: float
     steps: int
     mach_clamped_steps: int
+    imu_saturated_samples: int = -1
 
     def to_json(self) -> str:
         return json.dumps({k: (None if isinstance(v, float) and math.isnan(v) else v)
@@ -132,7 +134,8 @@ def summarize(res: FlightResult) -> Summary:
         rail_exit_speed_mps=_event(res, "rail_exit", "value"),
         drogue_deploy_time_s=_event(res, "drogue_deploy"), main_deploy_time_s=_event(res, "main_deploy"),
         touchdown_time_s=td, touchdown_latitude_deg=lat_td, touchdown_longitude_deg=lon_td,
-        flight_time_s=float(res.t[-1]), steps=len(res.t), mach_clamped_steps=int(res.mach_clamped_steps))
+        flight_time_s=float(res.t[-1]), steps=len(res.t), mach_clamped_steps=int(res.mach_clamped_steps),
+        imu_saturated_samples=int(res.imu_saturated_samples))
 
 
 _LABELS = (
@@ -155,6 +158,7 @@ _LABELS = (
     ("touchdown_longitude_deg", "Touchdown longitude", "deg", "{:.6f}"),
     ("steps", "Lockstep steps", "-", "{:d}"),
     ("mach_clamped_steps", "Steps with Mach clamped", "-", "{:d}"),
+    ("imu_saturated_samples", "IMU samples saturated", "-", "{:d}"),
 )
 
 

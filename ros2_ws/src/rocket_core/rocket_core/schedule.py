@@ -8,7 +8,9 @@ order. Per step k:
     2. environment     (state k)                          -> /rocket/environment (k)
     3. aero            (state k, environment k)           -> /rocket/aero_loads (k), /rocket/aeroelastic (k)
     4. recovery        (state k, environment k)           -> /rocket/recovery_loads (k), events
-    5. virtual_sensor  (state k)                          -> /imu/data, /gnss/fix, /ground_truth/odom, ack (k)
+    5. virtual_sensor  (state k, environment k)           -> /imu/data (n per step), /gnss/fix, /gnss/vel,
+                                                             /baro/pressure, /mag/field, /nav/odom,
+                                                             /nav/dead_reckoning, /ground_truth/odom, ack (k)
     6. recorder        every topic                        -> ack (k) once state k is in
     7. dynamics        (aero k, recovery k, environment k) -> integrates to t_k+1
 
@@ -58,14 +60,20 @@ TOPICS = {
     "state": Topic("/rocket/state", "rocket_msgs/msg/RocketState", ("dynamics",),
                    ("environment", "aero", "recovery", "virtual_sensor"), "lockstep", True),
     "environment": Topic("/rocket/environment", "rocket_msgs/msg/Environment", ("environment",),
-                         ("dynamics", "aero", "recovery"), "lockstep", True),
+                         ("dynamics", "aero", "recovery", "virtual_sensor"), "lockstep", True),
     "aero_loads": Topic("/rocket/aero_loads", "rocket_msgs/msg/AeroLoads", ("aero",), ("dynamics",),
                         "lockstep", True),
     "aeroelastic": Topic("/rocket/aeroelastic", "rocket_msgs/msg/AeroelasticState", ("aero",), (), "sensor", True),
     "recovery_loads": Topic("/rocket/recovery_loads", "rocket_msgs/msg/RecoveryLoads", ("recovery",),
                             ("dynamics",), "lockstep", True),
-    "imu": Topic("/imu/data", "sensor_msgs/msg/Imu", ("virtual_sensor",), (), "sensor", True),
+    "imu": Topic("/imu/data", "sensor_msgs/msg/Imu", ("virtual_sensor",), (), "sensor", False),
     "gnss": Topic("/gnss/fix", "sensor_msgs/msg/NavSatFix", ("virtual_sensor",), (), "sensor", False),
+    "gnss_vel": Topic("/gnss/vel", "geometry_msgs/msg/TwistWithCovarianceStamped", ("virtual_sensor",), (),
+                      "sensor", False),
+    "baro": Topic("/baro/pressure", "sensor_msgs/msg/FluidPressure", ("virtual_sensor",), (), "sensor", False),
+    "mag": Topic("/mag/field", "sensor_msgs/msg/MagneticField", ("virtual_sensor",), (), "sensor", False),
+    "nav": Topic("/nav/odom", "nav_msgs/msg/Odometry", ("virtual_sensor",), (), "sensor", False),
+    "dead_reckoning": Topic("/nav/dead_reckoning", "nav_msgs/msg/Odometry", ("virtual_sensor",), (), "sensor", False),
     "ground_truth": Topic("/ground_truth/odom", "nav_msgs/msg/Odometry", ("virtual_sensor",), (), "sensor", True),
     "sensor_ack": Topic("/lockstep/sensor_ack", "rocket_msgs/msg/StepAck", ("virtual_sensor",), ("dynamics",),
                         "lockstep", False),

@@ -1,23 +1,36 @@
-"""Virtual sensors: IMU and GNSS from the true state, and ground truth in REP-103 frames.
+"""Virtual sensors from the true state: IMU, GNSS, barometer, magnetometer, ground truth.
 
-IMU: specific force (the dynamics' RK4-weighted mean over the last exchange step, i.e.
-an IMU's delta-v / dt) and inertial body rate, FRD -> FLU, with white noise of the
-configured density (sigma = density / sqrt(dt)). Orientation is not reported
-(covariance[0] = -1, robot_localization's convention).
-GNSS: geodetic fix at the configured rate with Gaussian horizontal and vertical noise
-(metres, converted to degrees on the WGS-84 ellipsoid), diagonal covariance in ENU.
-Ground truth: pose of the CG in the launch-site ENU frame ('map'), body FLU
-('base_link'), velocity in base_link.
+IMU (REP-145, FLU): ``imu.rate_hz / exchange rate`` samples per exchange step at
+t_k - dt + (i + 1) dt / n, the specific force and body rate linearly interpolated between
+the published states k - 1 and k (the specific force of a state is the dynamics' mean over
+its step, an IMU's delta-v / dt), moved to the IMU's station by the rotational terms
+dw/dt x r + w x (w x r), then through the triads' error models (errors.py): scale factor,
+misalignment, biases, noise, g-sensitivity, saturation (counted), quantisation.
+Orientation is not reported (covariance[0] = -1).
+GNSS: fixes at the configured rate from the true position and velocity with Gaussian noise;
+cut by the export limits (altitude and speed, 'and' or 'or'), lost above a specific-force
+level, back only after the reacquisition time once the conditions clear; published
+``latency_s`` after the measurement and stamped measurement time + latency.
+Barometer: the environment's static pressure through a first-order lag (exact discrete
+update every step), noise, quantisation. Magnetometer: WMM2025 (pygeomag) at the true
+position and configured date, rotated into the body, soft- and hard-iron, noise.
+Ground truth: pose of the CG in the launch-site ENU frame ('map'), body FLU ('base_link').
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Optional
+
+import numpy as np
 
 from rocket_core import frames
 from rocket_core.frames import WGS84_A, WGS84_E2
 from rocket_core.rng import stream
+
+from .errors import InertialTriad
+
+STATUS_FIX, STATUS_NO_FIX = 0, -1
 
 
 @dataclass(frozen=True)
@@ -28,17 +41,37 @@ class ImuSample:
     linear_acceleration: tuple     # m/s^2 specific force, FLU
     gyro_variance: float
     accel_variance: float
+    saturated: bool = False
 
 
 @dataclass(frozen=True)
 class GnssFix:
-    t: float
+    t: float                       # stamp: measurement time + latency
+    t_measured: float
     frame_id: str
     latitude_deg: float
     longitude_deg: float
     altitude_m: float
     variance_enu: tuple
     status: int                    # sensor_msgs/NavSatStatus: 0 fix, -1 no fix
+    velocity_enu: tuple = (math.nan, math.nan, math.nan)
+    velocity_variance: float = math.nan
+
+
+@dataclass(frozen=True)
+class BaroSample:
+    t: float
+    frame_id: str
+    pressure_pa: float
+    variance: float
+
+
+@dataclass(frozen=True)
+class MagSample:
+    t: float
+    frame_id: str
+    field_t: tuple                 # Tesla, FLU
+    variance: float
 
 
 @dataclass(frozen=True)
@@ -51,62 +84,279 @@ class TruthOdometry:
 
 
 @dataclass(frozen=True)
+class NavOdometry:
+    """A navigation solution in the ground truth's frames (nav_msgs/Odometry)."""
+
+    t: float
+    source: str
+    position_enu: tuple
+    orientation_flu_enu: tuple
+    velocity_flu: tuple
+    pose_covariance: tuple         # 6 x 6 row-major (x, y, z, rot x, rot y, rot z) in map (ENU)
+    twist_covariance: tuple        # 6 x 6 row-major, linear part in base_link
+
+
+class LocalFrame:
+    """The one place of the frame conversions: ECEF <-> launch-site ENU ('map'), body FRD/FLU.
+
+    ENU axes: x east, y north, z up at the launch site (REP-103); body FLU (REP-103 base_link).
+    """
+
+    FRD_TO_FLU = np.diag([1.0, -1.0, -1.0])
+    NED_TO_ENU = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
+
+    def __init__(self, lat0_rad, lon0_rad, h0_m):
+        self.site = np.array(frames.geodetic_to_ecef(lat0_rad, lon0_rad, h0_m))
+        self.c_en0 = np.array(frames.dcm_ned_to_ecef(lat0_rad, lon0_rad))      # NED -> ECEF
+        self.c_enu_e = self.NED_TO_ENU @ self.c_en0.T                           # ECEF -> ENU
+
+    def position_enu(self, p_ecef):
+        return self.c_enu_e @ (np.asarray(p_ecef) - self.site)
+
+    def orientation_flu_enu(self, c_be_flu):
+        """Quaternion [w, x, y, z] of body FLU -> ENU from the FLU -> ECEF matrix."""
+        return frames.dcm_to_quat(tuple(map(tuple, self.c_enu_e @ c_be_flu)))
+
+    def odometry(self, est) -> NavOdometry:
+        c = np.array(est.c_be).reshape(3, 3)
+        v_body = c.T @ np.asarray(est.velocity_ecef)
+        pose = np.full((6, 6), np.nan)
+        twist = np.full((6, 6), np.nan)
+        cov = np.array(est.cov_pv_ecef).reshape(6, 6)
+        if not np.isnan(cov).any():
+            r = self.c_enu_e
+            pose = np.zeros((6, 6))
+            pose[:3, :3] = r @ cov[:3, :3] @ r.T
+            pose[3:, 3:] = r @ np.array(est.cov_att).reshape(3, 3) @ r.T
+            twist = np.zeros((6, 6))                 # angular rates are not estimated: zero block
+            twist[:3, :3] = c.T @ cov[3:, 3:] @ c
+        return NavOdometry(est.t, est.source, tuple(self.position_enu(est.position_ecef)),
+                           self.orientation_flu_enu(c), tuple(v_body), tuple(pose.ravel()), tuple(twist.ravel()))
+
+
+@dataclass(frozen=True)
 class SensorOutputs:
-    imu: ImuSample
+    imu: tuple                     # ImuSample per IMU sample of this step
     gnss: Optional[GnssFix]
     truth: TruthOdometry
+    baro: Optional[BaroSample] = None
+    mag: Optional[MagSample] = None
+    nav: object = None             # rocket_virtual_sensor.navigation.NavEstimate (filter)
+    dead_reckoning: object = None  # the same, IMU only
+    extra: dict = field(default_factory=dict)
+
+
+def _cross(a, b):
+    """Row-wise cross product of (n, 3) arrays (numpy's cross is slow for small arrays)."""
+    return np.stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                     a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1)
+
+
+def _every(rate_hz, dt):
+    return max(1, int(round(1.0 / (rate_hz * dt))))
+
+
+class GnssReceiver:
+    """Fix validity: export limits, loss of lock, reacquisition (state across epochs)."""
+
+    def __init__(self, cfg):
+        self.cfg = cfg
+        self.bad = False
+        self.clear_since = None
+        self.outages = []              # [start, end] epoch times of no fix
+
+    def valid(self, t, altitude, speed, specific_force) -> bool:
+        lim = self.cfg.export_limits
+        over_h, over_v = altitude > lim.altitude_m, speed > lim.speed_mps
+        cut = (over_h and over_v) if lim.logic == "and" else (over_h or over_v)
+        lost = specific_force > self.cfg.max_acceleration_mps2
+        if cut or lost:
+            if not self.bad:
+                self.outages.append([t, None])
+            self.bad, self.clear_since = True, None
+            return False
+        if self.bad:
+            if self.clear_since is None:
+                self.clear_since = t
+            if t - self.clear_since + 1e-9 < self.cfg.reacquisition_s:
+                return False
+            self.bad = False
+            self.outages[-1][1] = t
+        return True
 
 
 class SensorModel:
-    """IMU, GNSS and ground truth for one mission config."""
+    """All virtual sensors of one mission config (and the navigation filters when enabled)."""
 
-    def __init__(self, cfg, earth_omega: float):
+    def __init__(self, cfg, earth_omega: float, navigation=None):
+        """navigation: a Navigator, or a callable(first_state) -> Navigator (see build_navigation)."""
         s = cfg.sensors
-        self.imu_cfg, self.gnss_cfg = s.imu, s.gnss
-        dt = cfg.mission.exchange_step_s
-        self.sig_a = s.imu.accel_noise_density_mps2_per_rthz / math.sqrt(dt)
-        self.sig_g = s.imu.gyro_noise_density_radps_per_rthz / math.sqrt(dt)
-        self.gnss_every = int(round(1.0 / (s.gnss.rate_hz * dt)))
-        self.rng_imu = stream(cfg.mission.seed, "virtual_sensor/imu")
+        self.cfg = cfg
+        self.imu_cfg, self.gnss_cfg, self.baro_cfg, self.mag_cfg = s.imu, s.gnss, s.baro, s.mag
+        self.dt = dt = cfg.mission.exchange_step_s
+        self.n_imu = int(round(s.imu.rate_hz * dt))
+        self.accel = InertialTriad(s.imu.accel, s.imu.rate_hz, stream(cfg.mission.seed, "virtual_sensor/accel"))
+        self.gyro = InertialTriad(s.imu.gyro, s.imu.rate_hz, stream(cfg.mission.seed, "virtual_sensor/gyro"))
+        self.gnss_every = _every(s.gnss.rate_hz, dt)
+        self.baro_every = _every(s.baro.rate_hz, dt)
+        self.mag_every = _every(s.mag.rate_hz, dt)
         self.rng_gnss = stream(cfg.mission.seed, "virtual_sensor/gnss")
+        self.rng_baro = stream(cfg.mission.seed, "virtual_sensor/baro")
+        self.rng_mag = stream(cfg.mission.seed, "virtual_sensor/mag")
+        self.receiver = GnssReceiver(s.gnss)
+        self.pending = []              # GNSS fixes waiting for their latency
         la = cfg.launch
         self.lat0, self.lon0 = math.radians(la.latitude_deg), math.radians(la.longitude_deg)
-        self.site = frames.geodetic_to_ecef(self.lat0, self.lon0, la.altitude_m)
-        self.c_en0 = frames.dcm_ned_to_ecef(self.lat0, self.lon0)
-        self.q_ecef_to_ned0 = frames.dcm_to_quat(frames.transpose(self.c_en0))
+        self.local = LocalFrame(self.lat0, self.lon0, la.altitude_m)
         self.omega = earth_omega
+        self.imu_station = s.imu.position_from_nose_m
+        self.imu_radial = tuple(s.imu.radial_offset_m)
+        self.prev = None
+        self.baro_state = None
+        self.mag_cache = (None, None)
+        self.soft_iron = np.asarray(s.mag.soft_iron, dtype=float)
+        self.hard_iron = np.asarray(s.mag.hard_iron_t, dtype=float)
+        from pygeomag import GeoMag
+        self.wmm = GeoMag(coefficients_file="wmm/WMM_2025.COF")
+        self.navigation = navigation
 
-    def step(self, state) -> SensorOutputs:
-        """Sensor samples at the published state of step k (draws noise in a fixed order)."""
-        n = self.rng_imu.standard_normal(6)
-        w = frames.frd_to_flu(state.omega_body)
-        f = frames.frd_to_flu(state.specific_force_body)
-        imu = ImuSample(state.t, self.imu_cfg.frame_id,
-                        tuple(w[i] + self.sig_g * n[i] for i in range(3)),
-                        tuple(f[i] + self.sig_a * n[3 + i] for i in range(3)),
-                        self.sig_g ** 2, self.sig_a ** 2)
-        gnss = None
+    # ------------------------------------------------------------------ IMU
+    def _imu_truth(self, state):
+        """(times (n,), specific force FLU (n, 3), rate FLU (n, 3)) of the IMU's samples of this step.
+
+        Each sample is the mean over its own sub-interval, ending at its stamp. The specific force
+        of a state is already its step's mean: the samples follow the slope from the previous step
+        about that mean (so they integrate to the dynamics' delta-v exactly); the rate is linear
+        between the two states.
+        """
+        prev = self.prev or state
+        first = self.prev is None
+        n = 1 if first else self.n_imu
+        end = np.arange(1, n + 1) / n
+        mid = (np.arange(n) + 0.5) / n
+        t = state.t - self.dt * (1.0 - end)
+        w0, w1 = np.asarray(prev.omega_body), np.asarray(state.omega_body)
+        f0, f1 = np.asarray(prev.specific_force_body), np.asarray(state.specific_force_body)
+        w = w0 + mid[:, None] * (w1 - w0) if not first else w1[None, :]
+        f = f1 + (mid - 0.5)[:, None] * (f1 - f0) if not first else f1[None, :]
+        if self.imu_station is not None:
+            r0 = np.array((prev.x_cg - self.imu_station, *self.imu_radial))
+            r1 = np.array((state.x_cg - self.imu_station, *self.imu_radial))
+            r = r0 + mid[:, None] * (r1 - r0)
+            wdot = (w1 - w0) / self.dt if not first else np.zeros(3)
+            f = f + _cross(np.broadcast_to(wdot, r.shape), r) + _cross(w, _cross(w, r))
+        flu = np.array([1.0, -1.0, -1.0])
+        return t, f * flu, w * flu
+
+    def imu_samples(self, state):
+        t, f, w = self._imu_truth(state)
+        acc, sat = self.accel.measure(f)
+        gyr, _ = self.gyro.measure(w, specific_force=f)
+        va, vg = self.accel.sigma_white ** 2, self.gyro.sigma_white ** 2
+        fid = self.imu_cfg.frame_id
+        return tuple(ImuSample(float(t[i]), fid, tuple(gyr[i]), tuple(acc[i]), vg, va, bool(sat[i]))
+                     for i in range(len(t)))
+
+    # ------------------------------------------------------------------ GNSS
+    def _gnss_measure(self, state):
+        gc = self.gnss_cfg
+        g = self.rng_gnss.standard_normal(6)
+        speed = math.sqrt(sum(v * v for v in state.velocity_ned))
+        f = math.sqrt(sum(v * v for v in state.specific_force_body))
+        ok = self.receiver.valid(state.t, state.altitude_m, speed, f)
+        t_pub = state.t + gc.latency_s
+        if not ok:
+            nan = math.nan
+            return GnssFix(t_pub, state.t, gc.frame_id, nan, nan, nan, (nan, nan, nan), STATUS_NO_FIX)
+        lat = math.radians(state.latitude_deg)
+        sl = math.sin(lat)
+        rn = WGS84_A / math.sqrt(1 - WGS84_E2 * sl * sl)
+        rm = rn * (1 - WGS84_E2) / (1 - WGS84_E2 * sl * sl)
+        h = state.altitude_m
+        dn, de, du = gc.horizontal_sigma_m * g[0], gc.horizontal_sigma_m * g[1], gc.vertical_sigma_m * g[2]
+        vn, ve, vd = state.velocity_ned
+        sv = gc.velocity_sigma_mps
+        return GnssFix(t_pub, state.t, gc.frame_id, state.latitude_deg + math.degrees(dn / (rm + h)),
+                       state.longitude_deg + math.degrees(de / ((rn + h) * math.cos(lat))), h + du,
+                       (gc.horizontal_sigma_m ** 2, gc.horizontal_sigma_m ** 2, gc.vertical_sigma_m ** 2), STATUS_FIX,
+                       (ve + sv * g[3], vn + sv * g[4], -vd + sv * g[5]), sv * sv)
+
+    # ------------------------------------------------------------------ baro, mag
+    def _baro(self, state, env):
+        """Static pressure through a first-order lag, advanced exactly for a pressure linear over the step."""
+        bc = self.baro_cfg
+        p = env.pressure
+        if self.baro_state is None or bc.lag_s <= 0:
+            self.baro_state = p
+        else:
+            a = math.exp(-self.dt / bc.lag_s)
+            slope_tau = (p - self._baro_in) / self.dt * bc.lag_s
+            self.baro_state = p - slope_tau + (self.baro_state - self._baro_in + slope_tau) * a
+        self._baro_in = p
+        if state.step % self.baro_every:
+            return None
+        y = self.baro_state + bc.noise_pa * self.rng_baro.standard_normal()
+        if bc.resolution_pa > 0:
+            y = round(y / bc.resolution_pa) * bc.resolution_pa
+        return BaroSample(state.t, bc.frame_id, y, bc.noise_pa ** 2)
+
+    def field_ned(self, lat_deg, lon_deg, alt_m):
+        """WMM2025 field [T] in NED at a position (cached within 50 m of height and 1e-4 deg)."""
+        key = (round(lat_deg, 4), round(lon_deg, 4), round(alt_m / 50.0))
+        if self.mag_cache[0] != key:
+            r = self.wmm.calculate(glat=lat_deg, glon=lon_deg, alt=alt_m / 1000.0, time=self.mag_cfg.date_decimal_year)
+            self.mag_cache = (key, np.array([r.x, r.y, r.z]) * 1e-9)
+        return self.mag_cache[1]
+
+    def _mag(self, state):
+        if state.step % self.mag_every:
+            return None
+        mc = self.mag_cfg
+        b_ned = self.field_ned(state.latitude_deg, state.longitude_deg, state.altitude_m)
+        b_frd = frames.rotate_t(frames.quat_to_dcm(state.q_body_to_ned), tuple(b_ned))
+        b = np.array(frames.frd_to_flu(b_frd))
+        y = self.soft_iron @ b + self.hard_iron + mc.noise_t * self.rng_mag.standard_normal(3)
+        return MagSample(state.t, mc.frame_id, tuple(y), mc.noise_t ** 2)
+
+    # ------------------------------------------------------------------ step
+    def step(self, state, env=None) -> SensorOutputs:
+        """Sensor samples for the published state of step k (draws noise in a fixed order)."""
+        imu = self.imu_samples(state)
         if state.step % self.gnss_every == 0:
-            g = self.rng_gnss.standard_normal(3)
-            gc = self.gnss_cfg
-            lat = math.radians(state.latitude_deg)
-            sl = math.sin(lat)
-            rn = WGS84_A / math.sqrt(1 - WGS84_E2 * sl * sl)
-            rm = rn * (1 - WGS84_E2) / (1 - WGS84_E2 * sl * sl)
-            h = state.altitude_m
-            dn, de, du = gc.horizontal_sigma_m * g[0], gc.horizontal_sigma_m * g[1], gc.vertical_sigma_m * g[2]
-            gnss = GnssFix(state.t, gc.frame_id, state.latitude_deg + math.degrees(dn / (rm + h)),
-                           state.longitude_deg + math.degrees(de / ((rn + h) * math.cos(lat))), h + du,
-                           (gc.horizontal_sigma_m ** 2, gc.horizontal_sigma_m ** 2, gc.vertical_sigma_m ** 2), 0)
-        return SensorOutputs(imu, gnss, self.truth(state))
+            self.pending.append(self._gnss_measure(state))
+        gnss = None
+        if self.pending and self.pending[0].t <= state.t + 1e-9:
+            gnss = self.pending.pop(0)
+        baro = self._baro(state, env) if env is not None else None
+        mag = self._mag(state)
+        self.prev = state
+        out = SensorOutputs(imu, gnss, self.truth(state), baro, mag)
+        if self.navigation is not None:
+            if callable(self.navigation) and not hasattr(self.navigation, "step"):
+                self.navigation = self.navigation(state, self)     # built at the pad, from the first state
+            nav, dr = self.navigation.step(state.step, state.t, imu, gnss, baro, mag)
+            if nav is not None:
+                out = SensorOutputs(imu, gnss, out.truth, baro, mag, self.local.odometry(nav), self.local.odometry(dr))
+        return out
 
     def truth(self, state) -> TruthOdometry:
-        d = tuple(a - b for a, b in zip(state.position_ecef, self.site))
-        ned = frames.rotate_t(self.c_en0, d)
-        q_bn0 = frames.quat_mul(self.q_ecef_to_ned0, state.q_body_to_ecef)
-        c_be = frames.quat_to_dcm(state.q_body_to_ecef)
-        v_b = frames.rotate_t(c_be, state.velocity_ecef)
-        w_e = frames.rotate_t(c_be, (0.0, 0.0, self.omega))
-        w_rel = tuple(a - b for a, b in zip(state.omega_body, w_e))
-        return TruthOdometry(state.t, frames.ned_to_enu(ned), frames.quat_frd_ned_to_flu_enu(q_bn0),
-                             frames.frd_to_flu(v_b), frames.frd_to_flu(w_rel))
+        lf = self.local
+        c_be = np.array(frames.quat_to_dcm(state.q_body_to_ecef)) @ LocalFrame.FRD_TO_FLU    # FLU -> ECEF
+        w_e = c_be.T @ np.array([0.0, 0.0, self.omega])
+        w_rel = np.array(frames.frd_to_flu(state.omega_body)) - w_e
+        return TruthOdometry(state.t, tuple(lf.position_enu(state.position_ecef)), lf.orientation_flu_enu(c_be),
+                             tuple(c_be.T @ np.asarray(state.velocity_ecef)), tuple(w_rel))
+
+def build_navigation(cfg, earth):
+    """The factory SensorModel calls with the first (pad) state, or None when navigation is off."""
+    if not cfg.sensors.navigation.enabled:
+        return None
+    from .navigation import Navigator, imu_to_cg, model_specific_force, pad_from_state
+    model_f = model_specific_force(cfg) if cfg.sensors.navigation.use_model else None
+
+    lever = imu_to_cg(cfg)
+
+    def make(state, model):
+        return Navigator(cfg, earth, pad_from_state(state, lever(state.t)),
+                         stream(cfg.mission.seed, "virtual_sensor/alignment"), model_f, lever, model.field_ned)
+    return make

@@ -1,11 +1,12 @@
-"""virtual sensor node: IMU, GNSS and ground truth for each state, then a step acknowledgement."""
+"""virtual sensor node: IMU, GNSS, barometer, magnetometer, navigation and ground truth per step, then an ack."""
 from __future__ import annotations
 
 import sys
 
+from geometry_msgs.msg import TwistWithCovarianceStamped
 from nav_msgs.msg import Odometry
-from rocket_msgs.msg import RocketState, StepAck
-from sensor_msgs.msg import Imu, NavSatFix
+from rocket_msgs.msg import Environment, RocketState, StepAck
+from sensor_msgs.msg import FluidPressure, Imu, MagneticField, NavSatFix
 
 from rocket_core.earth import earth_from_config
 from rocket_core.ros import conversions as cv
@@ -13,21 +14,33 @@ from rocket_core.ros.participant import Participant, spin_node
 from rocket_core.schedule import acknowledges
 
 from . import conversions as sc
-from .model import SensorModel
+from .model import SensorModel, build_navigation
 
 
 class SensorNode(Participant):
     def __init__(self):
-        super().__init__("virtual_sensor", {"state": RocketState},
-                         {"imu": Imu, "gnss": NavSatFix, "ground_truth": Odometry, "sensor_ack": StepAck})
-        self.model = SensorModel(self.cfg, earth_from_config(self.cfg).omega)
+        super().__init__("virtual_sensor", {"state": RocketState, "environment": Environment},
+                         {"imu": Imu, "gnss": NavSatFix, "gnss_vel": TwistWithCovarianceStamped,
+                          "baro": FluidPressure, "mag": MagneticField, "nav": Odometry, "dead_reckoning": Odometry,
+                          "ground_truth": Odometry, "sensor_ack": StepAck})
+        earth = earth_from_config(self.cfg)
+        self.model = SensorModel(self.cfg, earth.omega, build_navigation(self.cfg, earth))
 
     def on_step(self, step, msgs):
         state = cv.state_from_msg(msgs["state"], self.dt)
-        out = self.model.step(state)
-        self.publish("imu", sc.imu_to_msg(out.imu))
+        out = self.model.step(state, cv.env_from_msg(msgs["environment"], self.dt))
+        for s in out.imu:
+            self.publish("imu", sc.imu_to_msg(s))
         if out.gnss is not None:
             self.publish("gnss", sc.gnss_to_msg(out.gnss))
+            self.publish("gnss_vel", sc.gnss_velocity_to_msg(out.gnss))
+        if out.baro is not None:
+            self.publish("baro", sc.baro_to_msg(out.baro))
+        if out.mag is not None:
+            self.publish("mag", sc.mag_to_msg(out.mag))
+        if out.nav is not None:
+            self.publish("nav", sc.nav_to_msg(out.nav))
+            self.publish("dead_reckoning", sc.nav_to_msg(out.dead_reckoning))
         self.publish("ground_truth", sc.truth_to_msg(out.truth))
         if acknowledges(step):
             self.publish("sensor_ack", cv.ack(step, state.t, "virtual_sensor"))

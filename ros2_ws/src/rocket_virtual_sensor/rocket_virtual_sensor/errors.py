@@ -1,0 +1,79 @@
+"""Error model of an inertial triad (accelerometer or gyro), IEEE Std 952 terms.
+
+Per axis: white noise of density N (sigma = N sqrt(f_s) per sample), a turn-on bias drawn
+once, a bias instability as a first-order Gauss-Markov process whose Allan-deviation peak is
+the configured value B (for a Gauss-Markov process of variance s^2 and time tau the Allan
+deviation peaks at about 0.617 s near T = 1.89 tau, so s = B / 0.617), a bias random walk,
+a scale-factor and misalignment matrix, the gyro's g-sensitivity, then saturation at the
+range (counted) and quantisation to the ADC's least significant bit.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.signal import lfilter
+
+
+def gm_allan_peak_ratio() -> float:
+    """max_T sigma_A(T) / s of a first-order Gauss-Markov process (independent of tau)."""
+    x = np.linspace(0.05, 20.0, 20000)              # T / tau
+    var = (2.0 / x) * (1.0 - (3.0 - 4.0 * np.exp(-x) + np.exp(-2.0 * x)) / (2.0 * x))
+    return float(np.sqrt(var.max()))
+
+
+_GM_PEAK = gm_allan_peak_ratio()
+
+
+class InertialTriad:
+    """Three axes of one sensor type, sampled at ``rate_hz``.
+
+    Parameters
+    ----------
+    cfg : InertialAxisCfg
+    rate_hz : sample rate
+    rng : numpy Generator of this triad (its draws: turn-on bias once, then per sample
+        white noise, Gauss-Markov drive and random-walk drive, in that order)
+    """
+
+    def __init__(self, cfg, rate_hz: float, rng):
+        self.cfg = cfg
+        self.dt = 1.0 / rate_hz
+        self.rng = rng
+        self.sigma_white = cfg.noise_density * math.sqrt(rate_hz)
+        self.phi = math.exp(-self.dt / cfg.bias_correlation_time_s)
+        self.sigma_gm = cfg.bias_instability / _GM_PEAK
+        self.drive_gm = self.sigma_gm * math.sqrt(1.0 - self.phi ** 2)
+        self.drive_rw = cfg.bias_random_walk * math.sqrt(self.dt)
+        self.bias0 = rng.normal(0.0, 1.0, 3) * cfg.bias_turn_on_sigma
+        # the Gauss-Markov state starts in its stationary distribution
+        self._gm_zi = (rng.normal(0.0, 1.0, 3) * self.sigma_gm * self.phi)[None, :]
+        self.bias_rw = np.zeros(3)
+        sf = np.asarray(cfg.scale_factor_ppm) * 1e-6
+        xy, xz, yz = np.asarray(cfg.misalignment_mrad) * 1e-3
+        self.matrix = np.array([[1 + sf[0], xy, xz], [xy, 1 + sf[1], yz], [xz, yz, 1 + sf[2]]])
+        self.lsb = 2.0 * cfg.range / 2 ** cfg.resolution_bits
+        self.saturated = 0                          # samples with at least one axis at the range
+
+    def bias(self, n):
+        """(n, 3) bias of the next n samples (turn-on + Gauss-Markov + random walk)."""
+        gm, zf = lfilter([1.0], [1.0, -self.phi], self.rng.normal(0.0, 1.0, (n, 3)) * self.drive_gm,
+                         axis=0, zi=self._gm_zi)
+        self._gm_zi = zf
+        rw = self.bias_rw + np.cumsum(self.rng.normal(0.0, 1.0, (n, 3)) * self.drive_rw, axis=0)
+        self.bias_rw = rw[-1]
+        return self.bias0 + gm + rw
+
+    def measure(self, truth, specific_force=None):
+        """Readings (n, 3) of true values (n, 3); specific_force (n, 3) for the gyro's g-sensitivity."""
+        truth = np.atleast_2d(truth)
+        n = truth.shape[0]
+        white = self.rng.normal(0.0, 1.0, (n, 3)) * self.sigma_white
+        y = truth @ self.matrix.T + self.bias(n) + white
+        if specific_force is not None and self.cfg.g_sensitivity > 0:
+            y = y + self.cfg.g_sensitivity * np.atleast_2d(specific_force)
+        r = self.cfg.range
+        q = np.clip(np.round(np.clip(y, -r, r) / self.lsb) * self.lsb, -r, r)
+        sat = (np.abs(q) >= r).any(axis=1)          # an axis at full scale (as a recording shows it)
+        self.saturated += int(np.count_nonzero(sat))
+        return q, sat

@@ -1,0 +1,412 @@
+"""Model-based navigation estimate: an error-state EKF over the emulated sensors, and plain
+IMU-only dead reckoning for comparison.
+
+Both mechanise the IMU in the Earth-fixed frame (ECEF): attitude q (IMU/FLU -> ECEF) from
+the gyro less the Earth rate, velocity from the specific force, WGS-84 J2 gravitation, the
+centrifugal and Coriolis terms. Both start from the surveyed pad: the launch site, at rest,
+and the rail's attitude with an alignment error drawn once (``initial_attitude_sigma_deg``).
+
+The EKF (21 error states: position, velocity, attitude, accelerometer bias, accelerometer
+scale factors and cross-axis terms, gyro bias) fuses
+- the magnetometer against the WMM2025 field at the estimated position (attitude), the
+  installation's unknown hard and soft iron as measurement noise;
+- GNSS position and velocity, each compared with the estimate at its measurement time
+  (the fix arrives ``latency_s`` late; the filter keeps a short history of its own states);
+- barometric height (US76 inverse, lag-compensated with the estimated climb rate; the lag's
+  residual and the pressure noise set its variance);
+- the twin's model as process knowledge: wherever an accelerometer axis is saturated, its
+  reading is replaced by the model's specific force along it (thrust curve over mass, less
+  the axial drag of the database at the estimated Mach and height), with the model's
+  uncertainty added to the process noise. This is what keeps the estimate through the boost
+  and the GNSS outage that the export limits cause.
+Dead reckoning integrates the raw IMU (saturated as read) with no update.
+"""
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from rocket_core import frames
+
+OMEGA_E = 7.292115e-5
+
+
+def cross3(a, b):
+    """a x b of two 3-vectors (numpy's cross costs more than the rest of a strapdown sample)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
+def skew(v):
+    return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+
+
+_I3 = np.eye(3)
+
+
+def rotvec_to_dcm(phi):
+    a = math.sqrt(phi[0] * phi[0] + phi[1] * phi[1] + phi[2] * phi[2])
+    if a < 1e-4:                     # series to 3rd order: error below 1e-17 per sample
+        k = skew(phi)
+        return _I3 + k + 0.5 * (k @ k) * (1.0 - a * a / 12.0)
+    k = skew(phi / a)
+    return np.eye(3) + math.sin(a) * k + (1 - math.cos(a)) * (k @ k)
+
+
+def orthonormalize(c):
+    u, _, vt = np.linalg.svd(c)
+    return u @ vt
+
+
+def sf_jacobian(f):
+    """d((S + M) f)/d[s_x, s_y, s_z, m_xy, m_xz, m_yz]: scale factors and symmetric cross-axis terms."""
+    fx, fy, fz = f
+    return np.array([[fx, 0, 0, fy, fz, 0], [0, fy, 0, fx, 0, fz], [0, 0, fz, 0, fx, fy]], dtype=float)
+
+
+@dataclass(frozen=True)
+class NavEstimate:
+    t: float
+    source: str                     # 'ekf' or 'dead_reckoning'
+    position_ecef: tuple
+    velocity_ecef: tuple
+    c_be: tuple                     # body (IMU, FLU) -> ECEF, row-major 3 x 3
+    cov_pv_ecef: tuple              # 6 x 6 position/velocity covariance (ECEF), row-major; NaN for DR
+    cov_att: tuple                  # 3 x 3 attitude error covariance (ECEF axes)
+
+
+class Strapdown:
+    """ECEF strapdown mechanisation of one IMU stream."""
+
+    def __init__(self, earth, p, v, c_be):
+        self.earth = earth
+        self.p = np.array(p, dtype=float)
+        self.v = np.array(v, dtype=float)
+        self.c = np.array(c_be, dtype=float)
+        self.w_ie = np.array([0.0, 0.0, OMEGA_E])
+        self._earth_turn = {}
+
+    def gravity(self, p):
+        g = np.array(self.earth.gravitation(tuple(p)))
+        return g - cross3(self.w_ie, cross3(self.w_ie, p))
+
+    def propagate(self, f_b, w_b, dt):
+        """One sample: f_b, w_b corrected specific force [m/s^2] and inertial rate [rad/s] in the body.
+        Returns (f in ECEF, acceleration in ECEF)."""
+        c_old = self.c
+        turn = self._earth_turn.get(dt)
+        if turn is None:
+            turn = self._earth_turn[dt] = rotvec_to_dcm(-self.w_ie * dt)
+        self.c = turn @ c_old @ rotvec_to_dcm(w_b * dt)
+        f_e = 0.5 * (c_old + self.c) @ f_b
+        a = f_e + self.gravity(self.p) - 2.0 * cross3(self.w_ie, self.v)
+        v_new = self.v + a * dt
+        self.p = self.p + 0.5 * (self.v + v_new) * dt
+        self.v = v_new
+        return f_e, a
+
+    def renormalize(self):
+        self.c = orthonormalize(self.c)
+
+
+class Navigator:
+    """EKF and dead reckoning fed sample by sample by the sensor model.
+
+    Parameters
+    ----------
+    cfg : MissionConfig
+    earth : rocket_core.earth model (gravitation)
+    model_specific_force : callable(t, speed, height) -> axial specific force [m/s^2], or None
+    pad : (position_ecef, c_be_flu) of the vehicle on the rail at t = 0 (the surveyed pad and
+        the rail's attitude; the only use of the true state)
+    rng : numpy Generator for the alignment error
+    """
+
+    N = 21
+
+    def __init__(self, cfg, earth, pad, rng, model_specific_force=None, lever=None, field_ned=None):
+        s = cfg.sensors
+        self.cfg = cfg
+        self.nav = s.navigation
+        self.imu_dt = 1.0 / s.imu.rate_hz
+        self.every = max(1, int(round(1.0 / (s.navigation.rate_hz * cfg.mission.exchange_step_s))))
+        self.model_f = model_specific_force if s.navigation.use_model else None
+        self.range_a = s.imu.accel.range
+        ac, gc = s.imu.accel, s.imu.gyro
+        k = s.navigation.process_noise_scale
+        self.q_a = (k * ac.noise_density) ** 2 + (ac.bias_instability / 10.0) ** 2
+        self.q_g = (k * gc.noise_density) ** 2
+        # bias and calibration states: random walks sized by the instability over its time
+        self.q_ba = 2 * (ac.bias_instability / 0.617) ** 2 / ac.bias_correlation_time_s + ac.bias_random_walk ** 2
+        self.q_bg = (2 * (gc.bias_instability / 0.617) ** 2 / gc.bias_correlation_time_s + gc.bias_random_walk ** 2
+                     + (gc.g_sensitivity * 20.0) ** 2)
+        self.q_sf = (1e-4) ** 2
+        p0, c0 = np.array(pad[0], dtype=float), np.array(pad[1], dtype=float)
+        sig_att = math.radians(s.navigation.initial_attitude_sigma_deg)
+        err = rng.normal(0.0, sig_att, 3)
+        c_init = rotvec_to_dcm(err) @ c0
+        self.ekf = Strapdown(earth, p0, np.zeros(3), c_init)
+        self.dr = Strapdown(earth, p0, np.zeros(3), c_init.copy())
+        self.ba = np.zeros(3)
+        self.bg = np.zeros(3)
+        self.sm = np.zeros(6)              # scale factors and cross-axis terms
+        P = np.zeros((self.N, self.N))
+        P[0:3, 0:3] = np.eye(3) * 0.5 ** 2
+        P[3:6, 3:6] = np.eye(3) * 0.01 ** 2
+        P[6:9, 6:9] = np.eye(3) * sig_att ** 2
+        P[9:12, 9:12] = np.eye(3) * max(ac.bias_turn_on_sigma, 1e-4) ** 2
+        P[12:15, 12:15] = np.eye(3) * max(max(abs(v) for v in ac.scale_factor_ppm) * 1e-6, 1e-4) ** 2
+        P[15:18, 15:18] = np.eye(3) * max(max(abs(v) for v in ac.misalignment_mrad) * 1e-3, 1e-4) ** 2
+        P[18:21, 18:21] = np.eye(3) * max(gc.bias_turn_on_sigma, 1e-6) ** 2
+        self.P = P
+        # (t, p, v) of the EKF's nominal state over the GNSS latency and a margin
+        self.history = deque(maxlen=int(s.gnss.latency_s / cfg.mission.exchange_step_s) + 5)
+        self.gnss_var = (s.gnss.horizontal_sigma_m ** 2, s.gnss.vertical_sigma_m ** 2, s.gnss.velocity_sigma_mps ** 2)
+        self.baro_cfg = s.baro
+        self._baro_table = None
+        self.model_used = 0
+        self.t = 0.0
+        self.lever = lever or (lambda t: np.zeros(3))
+        self.field_ned = field_ned            # (lat_deg, lon_deg, h_m) -> WMM field [T] in NED
+        self.w_last = np.zeros(3)
+        self.f_last = 9.80665
+        self.a_last = np.zeros(3)
+
+    # ------------------------------------------------------------------ prediction
+    def _mechanize(self, sample):
+        """Advance the EKF's nominal state and the dead reckoning by one IMU sample.
+        Returns (corrected body specific force, axes kept from the accelerometer, model variance)."""
+        dt = self.imu_dt
+        f_raw = np.array(sample.linear_acceleration)
+        w_raw = np.array(sample.angular_velocity)
+        self.dr.propagate(f_raw, w_raw, dt)          # dead reckoning: the raw IMU
+        # the filter: corrected, and model-substituted where saturated
+        f_b = f_raw - self.ba - sf_jacobian(f_raw) @ self.sm
+        keep = np.ones(3)
+        q_model = 0.0
+        sat = np.abs(f_raw) >= self.range_a * (1 - 1e-9)
+        if self.model_f is not None and sat.any():
+            speed = float(np.linalg.norm(self.ekf.v))
+            h = frames.ecef_to_geodetic(*self.ekf.p)[2]
+            fx = self.model_f(sample.t, speed, h)
+            f_b[sat] = np.array([fx, 0.0, 0.0])[sat]
+            keep[sat] = 0.0                        # those axes no longer carry the accelerometer's errors
+            q_model = (0.02 * max(abs(fx), 1.0)) ** 2 * dt
+            self.model_used += 1
+        w_b = w_raw - self.bg
+        self.w_last = w_b
+        _, self.a_last = self.ekf.propagate(f_b, w_b, dt)
+        self.f_last = float(np.linalg.norm(f_b))
+        return f_b, keep, q_model
+
+    def _propagate_covariance(self, f_b, keep, q_model, dt):
+        """P over one exchange step of length dt, F at the step's mean specific force (first order)."""
+        c = self.ekf.c
+        f_e = c @ f_b
+        F = np.zeros((self.N, self.N))
+        F[0:3, 3:6] = np.eye(3)
+        r = self.ekf.p
+        rn = np.linalg.norm(r)
+        mu = 3.986004418e14
+        F[3:6, 0:3] = -mu / rn ** 3 * (np.eye(3) - 3.0 * np.outer(r, r) / rn ** 2)
+        F[3:6, 3:6] = -2.0 * skew(self.ekf.w_ie)
+        F[3:6, 6:9] = -skew(f_e)
+        F[3:6, 9:12] = -c * keep
+        F[3:6, 12:18] = -c @ (keep[:, None] * sf_jacobian(f_b))
+        F[6:9, 6:9] = -skew(self.ekf.w_ie)
+        F[6:9, 18:21] = -c
+        phi = np.eye(self.N) + F * dt + 0.5 * (F @ F) * dt * dt
+        Q = np.zeros(self.N)
+        Q[3:6] = self.q_a * dt + q_model
+        Q[6:9] = self.q_g * dt
+        Q[9:12] = self.q_ba * dt
+        Q[12:18] = self.q_sf * dt
+        Q[18:21] = self.q_bg * dt
+        self.P = phi @ self.P @ phi.T + np.diag(Q)
+
+    # ------------------------------------------------------------------ updates
+    def _update(self, y, H, R):
+        S = H @ self.P @ H.T + R
+        K = np.linalg.solve(S, H @ self.P).T
+        dx = K @ y
+        I_KH = np.eye(self.N) - K @ H
+        self.P = I_KH @ self.P @ I_KH.T + K @ R @ K.T
+        e = self.ekf
+        e.p = e.p + dx[0:3]
+        e.v = e.v + dx[3:6]
+        # the stored recent past gets the same correction, so a late fix is not counted twice
+        for _, p, v in self.history:
+            p += dx[0:3]
+            v += dx[3:6]
+        e.c = orthonormalize(rotvec_to_dcm(dx[6:9]) @ e.c)
+        self.ba = self.ba + dx[9:12]
+        self.sm = self.sm + dx[12:18]
+        self.bg = self.bg + dx[18:21]
+
+    def _past(self, t):
+        """(p, v) of the EKF's nominal state at time t (linear between stored steps; the latest if newer)."""
+        h = self.history
+        if not h or t >= h[-1][0]:
+            return self.ekf.p, self.ekf.v
+        for (t0, p0, v0), (t1, p1, v1) in zip(list(h)[-2::-1], list(h)[::-1]):
+            if t0 <= t <= t1:
+                w = (t - t0) / (t1 - t0) if t1 > t0 else 0.0
+                return p0 + w * (p1 - p0), v0 + w * (v1 - v0)
+        return h[0][1], h[0][2]
+
+    def _cg(self, t, p, v, c):
+        """CG position and velocity from the IMU point's (the lever arm rotates with the body)."""
+        r = c @ self.lever(t)
+        return p + r, v + c @ cross3(self.w_last, self.lever(t)), r
+
+    def _gnss(self, fix):
+        if fix.status != 0:
+            return
+        lat, lon = math.radians(fix.latitude_deg), math.radians(fix.longitude_deg)
+        z = np.array(frames.geodetic_to_ecef(lat, lon, fix.altitude_m))
+        c_en = np.array(frames.dcm_ned_to_ecef(lat, lon))
+        c_enu_e = c_en @ np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])   # ENU -> ECEF
+        hv, vv, sv = self.gnss_var
+        p_then, v_then = self._past(fix.t_measured)
+        p_cg, v_cg, r = self._cg(fix.t_measured, p_then, v_then, self.ekf.c)
+        # the innovation at the measurement time, applied to the current state
+        R = c_enu_e @ np.diag([hv, hv, vv]) @ c_enu_e.T
+        H = np.zeros((3, self.N))
+        H[:, 0:3] = np.eye(3)
+        H[:, 6:9] = -skew(r)
+        self._update(z - p_cg, H, R)
+        if not math.isnan(fix.velocity_enu[0]):
+            p_then, v_then = self._past(fix.t_measured)
+            _, v_cg, _ = self._cg(fix.t_measured, p_then, v_then, self.ekf.c)
+            zv = c_enu_e @ np.array(fix.velocity_enu)
+            H = np.zeros((3, self.N))
+            H[:, 3:6] = np.eye(3)
+            self._update(zv - v_cg, H, np.eye(3) * sv)
+
+    def _baro_height(self, p):
+        if self._baro_table is None:
+            from rocket_env.atmosphere import us76_array
+            z = np.linspace(-1000.0, 40000.0, 20001)
+            a = us76_array(z)
+            self._baro_table = (a["pressure"][::-1], z[::-1], a["density"][::-1])
+        pr, z, rho = self._baro_table
+        return float(np.interp(p, pr, z)), float(np.interp(p, pr, rho))
+
+    def _baro(self, b):
+        h_baro, rho = self._baro_height(b.pressure_pa)
+        e = self.ekf
+        p_cg, v_cg, r = self._cg(self.t, e.p, e.v, e.c)
+        lat, lon, h = frames.ecef_to_geodetic(*p_cg)
+        up = np.array(frames.dcm_ned_to_ecef(lat, lon))[:, 2] * -1.0
+        climb = float(up @ v_cg)
+        tau = self.baro_cfg.lag_s
+        accel_up = float(up @ self.a_last)
+        # a first-order lag of time tau reads h - tau h' + tau^2 h'' (to second order): undo it
+        z = h_baro + climb * tau - accel_up * tau * tau
+        g = 9.80665
+        res = self.baro_cfg.resolution_pa
+        # pressure noise and quantisation in height, and the lag compensation's residual (acceleration tau^2)
+        var = (b.variance + res * res / 12.0) / (rho * g) ** 2 + (0.1 * self.f_last * tau * tau) ** 2
+        H = np.zeros((1, self.N))
+        H[0, 0:3] = up
+        H[0, 6:9] = -up @ skew(r)
+        self._update(np.array([z - h]), H, np.array([[var]]))
+
+    # ------------------------------------------------------------------ per exchange step
+    def _mag(self, m):
+        """Magnetometer: the WMM field at the estimated position, rotated into the body; the unknown
+        hard- and soft-iron of the installation enter as 2 uT + 2 % of the field per axis."""
+        e = self.ekf
+        lat, lon, h = frames.ecef_to_geodetic(*e.p)
+        b_ned = self.field_ned(math.degrees(lat), math.degrees(lon), h)
+        b_e = np.array(frames.dcm_ned_to_ecef(lat, lon)) @ b_ned
+        pred = e.c.T @ b_e
+        H = np.zeros((3, self.N))
+        H[:, 6:9] = e.c.T @ skew(b_e)
+        var = m.variance + (2e-6 + 0.02 * float(np.linalg.norm(b_e))) ** 2
+        self._update(np.array(m.field_t) - pred, H, np.eye(3) * var)
+
+    def step(self, k, t, imu, gnss, baro, mag=None):
+        if imu:
+            f_sum, keep, q_sum = np.zeros(3), np.ones(3), 0.0
+            for s in imu:
+                f_b, kp, qm = self._mechanize(s)
+                f_sum += f_b
+                keep = np.minimum(keep, kp)
+                q_sum += qm
+            self.ekf.renormalize()
+            self.dr.renormalize()
+            self._propagate_covariance(f_sum / len(imu), keep, q_sum, self.imu_dt * len(imu))
+        self.t = t
+        self.history.append((t, self.ekf.p.copy(), self.ekf.v.copy()))
+        if gnss is not None:
+            self._gnss(gnss)
+        if baro is not None and self.nav.use_baro:
+            self._baro(baro)
+        if mag is not None and self.nav.use_mag and self.field_ned is not None:
+            self._mag(mag)
+        if k % self.every:
+            return None, None
+        P = self.P
+        p_cg, v_cg, r = self._cg(t, self.ekf.p, self.ekf.v, self.ekf.c)
+        J = np.zeros((6, self.N))                    # CG position/velocity from the error state
+        J[0:3, 0:3] = np.eye(3)
+        J[0:3, 6:9] = -skew(r)
+        J[3:6, 3:6] = np.eye(3)
+        ekf = NavEstimate(t, "ekf", tuple(p_cg), tuple(v_cg), tuple(self.ekf.c.ravel()),
+                          tuple((J @ P @ J.T).ravel()), tuple(P[6:9, 6:9].ravel()))
+        nan = (math.nan,) * 36
+        pd, vd, _ = self._cg(t, self.dr.p, self.dr.v, self.dr.c)
+        dr = NavEstimate(t, "dead_reckoning", tuple(pd), tuple(vd), tuple(self.dr.c.ravel()),
+                         nan, (math.nan,) * 9)
+        return ekf, dr
+
+
+def model_specific_force(cfg):
+    """The twin's axial specific force (t, speed, height) -> (thrust - drag) / mass [m/s^2]:
+    motor file, mass model, the database's C_A at the estimated Mach (US76, no wind)."""
+    from rocket_aero.model import AeroModel
+    from rocket_dynamics.mass import MassModel
+    from rocket_dynamics.motor import load_motor
+    from rocket_env.atmosphere import us76
+    v = cfg.vehicle
+    motor = load_motor(cfg.resolve(v.motor.eng_file), cfg.resolve(v.motor.rse_file) if v.motor.rse_file else None)
+    mass = MassModel(v, motor)
+    aero = AeroModel(cfg, mass)
+    s_ref = aero.db.s_ref
+
+    def f(t, speed, height):
+        atm = us76(min(max(height, -4000.0), 80000.0))
+        m = mass.at(t).mass
+        thrust = motor.thrust(t)
+        mach = speed / atm.speed_of_sound
+        ca = aero.coefficients(mach, 0.0, 0.0, m, thrust > 0.0).ca
+        return (thrust - 0.5 * atm.density * speed * speed * s_ref * ca) / m
+    return f
+
+
+def pad_from_state(state, cg_from_imu):
+    """(IMU position ECEF, C body FLU -> ECEF) of the vehicle at rest on the rail (the surveyed pad)."""
+    c = np.array(frames.quat_to_dcm(state.q_body_to_ecef)) @ np.diag([1.0, -1.0, -1.0])
+    return np.array(state.position_ecef) - c @ cg_from_imu, c
+
+
+def imu_to_cg(cfg):
+    """t -> the CG's position relative to the IMU in body FLU [m], from the mass model (the CG moves
+    aft to fore as the propellant burns); GNSS, barometer and the published solution refer to the CG."""
+    from rocket_dynamics.mass import MassModel
+    from rocket_dynamics.motor import load_motor
+    v = cfg.vehicle
+    imu = cfg.sensors.imu
+    motor = load_motor(cfg.resolve(v.motor.eng_file), cfg.resolve(v.motor.rse_file) if v.motor.rse_file else None)
+    mass = MassModel(v, motor)
+    y, z = imu.radial_offset_m
+
+    def r(t):
+        if imu.position_from_nose_m is None:
+            return np.zeros(3)
+        # IMU relative to the CG in FRD: (x_cg - s_imu, y, z); the CG relative to the IMU in FLU: flip
+        return np.array([-(mass.at(t).x_cg - imu.position_from_nose_m), y, z])
+    return r
