@@ -9,6 +9,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 from rosbags.highlevel import AnyReader
 
@@ -52,8 +53,12 @@ def test_graph_flies_to_touchdown_and_loses_no_message(nominal):
         n = len(msgs.get(t.name, []))
         if t.per_step:
             assert n == steps, f"{t.name}: {n} messages for {steps} lockstep steps"
-    gnss_every = 10
-    assert len(msgs["/gnss/fix"]) == (steps - 1) // gnss_every + 1
+    # sensors at their configured rates in sim time: within one sample of rate x duration
+    duration = (steps - 1) * 0.01
+    for topic, rate in (("/imu/data", 400.0), ("/gnss/fix", 10.0), ("/gnss/vel", 10.0), ("/baro/pressure", 50.0),
+                        ("/mag/field", 50.0), ("/nav/odom", 50.0), ("/nav/dead_reckoning", 50.0)):
+        assert abs(len(msgs[topic]) - rate * duration) <= 1.0, (topic, len(msgs[topic]), rate * duration)
+    assert len(msgs["/gnss/fix"]) == (steps - 1 - 5) // 10 + 1      # 50 ms latency: the last epoch may wait
     from rocket_core.schedule import ACK_EVERY
     for ack in ("/lockstep/sensor_ack", "/lockstep/recorder_ack"):
         assert len(msgs[ack]) == (steps - 1) // ACK_EVERY + 1
@@ -226,3 +231,28 @@ def test_sigint_ends_the_run_cleanly_with_a_complete_mcap(tmp_path):
     msgs = assert_mcap_reads(run_dir / "sigint.mcap")
     assert "partial" in out
     assert math.isfinite(len(msgs["/imu/data"]))
+
+
+def test_navigation_evaluates_from_the_recorded_run(nominal, tmp_path, default_cfg):
+    """The evaluation command's path from an MCAP file (rosbags): same figures as live, since the graph
+    reproduces the in-process run."""
+    from rocket_bringup.nav_eval import evaluate, from_mcap
+    rows = evaluate(*from_mcap(nominal.mcap, default_cfg.sensors.gnss.latency_s), tmp_path, "graph")
+    assert len(rows["outages"]) == 1 and rows["outages"][0]["ratio"] >= 5.0
+    assert rows["ekf"]["nees_fraction_in_95"] > 0.8
+    assert all(Path(f).is_file() for f in rows["figures"])
+
+
+def test_sensor_stamps_are_sim_time_plus_latency(nominal):
+    from rosbags.highlevel import AnyReader
+    stamps = {"/imu/data": [], "/gnss/fix": []}
+    with AnyReader([nominal.mcap]) as reader:
+        conns = [c for c in reader.connections if c.topic in stamps]
+        for conn, log_ns, raw in reader.messages(connections=conns):
+            h = reader.deserialize(raw, conn.msgtype).header
+            stamps[conn.topic].append((log_ns, h.stamp.sec * 1_000_000_000 + h.stamp.nanosec))
+    imu = sorted(s for _, s in stamps["/imu/data"])
+    assert set(np.diff(imu)) <= {2_500_000}                   # 400 Hz on the sim clock
+    for log_ns, st in stamps["/gnss/fix"]:
+        assert (st - 50_000_000) % 100_000_000 == 0          # epoch (10 Hz) + 50 ms latency
+        assert log_ns == st                                   # published when the latency has passed

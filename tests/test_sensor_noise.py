@@ -1,4 +1,4 @@
-"""Sensor noise: same seed, same samples; a different seed, different samples; sigma = density / sqrt(dt)."""
+"""Sensor noise: same seed, same samples; a different seed, different samples; per-sample sigma = N sqrt(f_s)."""
 import math
 
 import numpy as np
@@ -6,10 +6,13 @@ import numpy as np
 from rocket_bringup.inprocess import Models
 
 
-def imu_record(cfg, n=2000):
+def imu_record(cfg, steps=2000):
     m = Models(cfg)
     vs = m.dynamics.observe(m.dynamics.initial_state())
-    return np.array([m.sensor.step(vs).imu.linear_acceleration for _ in range(n)])
+    out = []
+    for _ in range(steps):
+        out.extend(s.linear_acceleration for s in m.sensor.step(vs).imu)
+    return np.array(out)
 
 
 def test_same_seed_same_samples_other_seed_other_samples(default_cfg):
@@ -20,7 +23,10 @@ def test_same_seed_same_samples_other_seed_other_samples(default_cfg):
 
 
 def test_white_noise_sigma_follows_the_density(default_cfg):
-    rec = imu_record(default_cfg, 20000)
-    sigma = default_cfg.sensors.imu.accel_noise_density_mps2_per_rthz / math.sqrt(default_cfg.mission.exchange_step_s)
-    # sample standard deviation of 20000 normal draws: within 2 % (its own sigma is 0.5 %)
-    assert np.allclose(rec.std(axis=0), sigma, rtol=0.02)
+    rec = imu_record(default_cfg, 5000)[1:]
+    acc = default_cfg.sensors.imu.accel
+    sigma = acc.noise_density * math.sqrt(default_cfg.sensors.imu.rate_hz)
+    lsb = 2 * acc.range / 2 ** acc.resolution_bits
+    expected = math.sqrt(sigma ** 2 + lsb ** 2 / 12)      # white noise and quantisation
+    # 20000 samples: the sample standard deviation within 2 % (its own sigma is 0.5 %)
+    assert np.allclose(rec.std(axis=0), expected, rtol=0.02)

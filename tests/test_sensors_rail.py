@@ -1,4 +1,4 @@
-"""Virtual IMU on the rail: specific force +g along local up, gyro reads Earth rate (noise off)."""
+"""Virtual IMU on the rail: specific force +g along local up, gyro reads Earth rate (errors off)."""
 import math
 
 import pytest
@@ -8,14 +8,20 @@ from rocket_core.earth import normal_gravity
 from rocket_bringup.inprocess import Models
 
 
+def errors_off(cfg):
+    def quiet(axis):
+        return axis.model_copy(update=dict(noise_density=0.0, bias_turn_on_sigma=0.0, bias_instability=0.0,
+                                           bias_random_walk=0.0, scale_factor_ppm=[0.0] * 3,
+                                           misalignment_mrad=[0.0] * 3, g_sensitivity=0.0, resolution_bits=32))
+    imu = cfg.sensors.imu.model_copy(update={"accel": quiet(cfg.sensors.imu.accel), "gyro": quiet(cfg.sensors.imu.gyro)})
+    return cfg.model_copy(update={"sensors": cfg.sensors.model_copy(update={"imu": imu})})
+
+
 def test_imu_at_rest_on_the_rail_reads_plus_g_up_and_earth_rate(default_cfg):
-    cfg = default_cfg.model_copy(update={"sensors": default_cfg.sensors.model_copy(update={
-        "imu": default_cfg.sensors.imu.model_copy(update={"accel_noise_density_mps2_per_rthz": 0.0,
-                                                          "gyro_noise_density_radps_per_rthz": 0.0})})})
-    m = Models(cfg)
+    m = Models(errors_off(default_cfg))
     s = m.dynamics.initial_state()
     vs = m.dynamics.observe(s)
-    imu = m.sensor.step(vs).imu
+    imu = m.sensor.step(vs).imu[-1]
     # local up expressed in body FLU: R_body->ned^T (0, 0, -1) in FRD, then FRD -> FLU
     c_bn = frames.quat_to_dcm(vs.q_body_to_ned)
     up_flu = frames.frd_to_flu(frames.rotate_t(c_bn, (0.0, 0.0, -1.0)))
@@ -27,4 +33,5 @@ def test_imu_at_rest_on_the_rail_reads_plus_g_up_and_earth_rate(default_cfg):
     # 85 deg rail: the body x axis (nose) sees g sin(85 deg)
     assert f[0] == pytest.approx(g * math.sin(math.radians(85.0)), abs=1e-3)
     w = imu.angular_velocity
-    assert math.sqrt(sum(c * c for c in w)) == pytest.approx(7.292115e-5, rel=1e-9)
+    lsb = 2 * default_cfg.sensors.imu.gyro.range / 2 ** 32        # the 32-bit quantisation left on
+    assert math.sqrt(sum(c * c for c in w)) == pytest.approx(7.292115e-5, abs=2 * lsb)

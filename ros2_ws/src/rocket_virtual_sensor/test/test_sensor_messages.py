@@ -17,7 +17,7 @@ def test_imu_message_marks_orientation_unavailable_and_carries_variances():
 
 
 def test_navsatfix_is_a_valid_diagonal_fix():
-    m = gnss_to_msg(GnssFix(3.0, "gnss_link", -36.85, 143.75, 1234.5, (2.25, 2.25, 9.0), 0))
+    m = gnss_to_msg(GnssFix(3.0, 2.95, "gnss_link", -36.85, 143.75, 1234.5, (2.25, 2.25, 9.0), 0))
     assert m.status.status >= 0                         # "a fix is valid when status >= STATUS_FIX"
     assert m.position_covariance_type == NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN
     assert (m.position_covariance[0], m.position_covariance[4], m.position_covariance[8]) == (2.25, 2.25, 9.0)
@@ -29,3 +29,41 @@ def test_odometry_frames_follow_rep105():
     assert isinstance(m, Odometry)
     assert (m.header.frame_id, m.child_frame_id) == ("map", "base_link")
     assert (m.pose.pose.position.x, m.pose.pose.position.z) == (1.0, 3.0)
+
+
+def test_no_fix_is_marked_and_carries_no_position():
+    nan = math.nan
+    m = gnss_to_msg(GnssFix(5.05, 5.0, "gnss_link", nan, nan, nan, (nan, nan, nan), -1))
+    assert m.status.status == -1                         # STATUS_NO_FIX
+    assert m.position_covariance_type == NavSatFix.COVARIANCE_TYPE_UNKNOWN
+    assert (m.header.stamp.sec, m.header.stamp.nanosec) == (5, 50000000)
+
+
+def test_local_frame_conversions():
+    """ECEF <-> launch-site ENU and body FLU, in the one place the sensors and the filters share."""
+    import numpy as np
+    from rocket_core import frames
+    from rocket_virtual_sensor.model import LocalFrame
+    lat, lon = math.radians(-36.85), math.radians(143.75)
+    lf = LocalFrame(lat, lon, 220.0)
+    north = np.array(frames.geodetic_to_ecef(lat, lon, 220.0))
+    c_en = np.array(frames.dcm_ned_to_ecef(lat, lon))
+    assert lf.position_enu(north + c_en @ np.array([100.0, 0.0, 0.0])) == __import__("pytest").approx([0, 100, 0], abs=1e-6)
+    assert lf.position_enu(north + c_en @ np.array([0.0, 0.0, -50.0])) == __import__("pytest").approx([0, 0, 50], abs=1e-6)
+    # a body whose FLU axes are east, north, up is the identity orientation in ENU
+    c_flu_ecef = c_en @ np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
+    q = lf.orientation_flu_enu(c_flu_ecef)
+    assert abs(abs(q[0]) - 1.0) < 1e-12
+
+
+def test_baro_mag_and_navigation_messages():
+    from rocket_virtual_sensor.conversions import baro_to_msg, mag_to_msg, nav_to_msg
+    from rocket_virtual_sensor.model import BaroSample, MagSample, NavOdometry
+    b = baro_to_msg(BaroSample(1.0, "baro_link", 101325.0, 1.44))
+    assert (b.fluid_pressure, b.variance) == (101325.0, 1.44)
+    m = mag_to_msg(MagSample(1.0, "mag_link", (2e-5, 4e-6, -5.5e-5), 1e-13))
+    assert m.magnetic_field.z == -5.5e-5 and m.magnetic_field_covariance[4] == 1e-13
+    cov = tuple(float(i == j) * (i + 1) for i in range(6) for j in range(6))
+    o = nav_to_msg(NavOdometry(2.0, "ekf", (1.0, 2.0, 3.0), (1.0, 0.0, 0.0, 0.0), (5.0, 0.0, 0.0), cov, cov))
+    assert (o.header.frame_id, o.child_frame_id) == ("map", "base_link")
+    assert o.pose.covariance[7] == 2.0 and o.twist.covariance[35] == 6.0
