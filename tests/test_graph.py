@@ -113,7 +113,7 @@ def test_same_seed_gives_identical_payloads(tmp_path):
         a = sorted(runs[0][topic])
         b = sorted(runs[1][topic])
         assert a == b, f"{topic} differs between two runs with the same seed"
-    assert len(runs[0]["/imu/data"]) == 1201
+    assert len(runs[0]["/imu/data"]) == 1 + 4 * 1200         # 400 Hz: one sample at t = 0, then 4 per step
     # the stochastic environment (turbulence, gust) is part of the payloads compared above, and
     # equals the in-process runner's: it depends on the seed and the trajectory, not on timing
     from rclpy.serialization import deserialize_message

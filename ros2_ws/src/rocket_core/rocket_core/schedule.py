@@ -48,7 +48,10 @@ class Topic:
 QOS = {
     # reliability, durability, depth
     "lockstep": ("reliable", "volatile", 100),
-    "sensor": ("reliable", "volatile", 100),   # reliable: the recorder must lose nothing; best-effort readers match
+    # reliable: the recorder must lose nothing (best-effort readers match). Depth 1000: the IMU
+    # publishes 4 samples per step and the sensor node may run 2 * ACK_EVERY steps behind
+    # dynamics while the recorder drains its other topics.
+    "sensor": ("reliable", "volatile", 1000),
     # reliable with the same depth as the lockstep topics: the recorder may lag up to 2 * ACK_EVERY
     # steps and must lose nothing; rclpy's best-effort depth-1 TimeSource subscription still matches
     "clock": ("reliable", "volatile", 100),
