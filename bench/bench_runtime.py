@@ -60,24 +60,27 @@ def bench_inprocess(repeats: int):
     from rocket_core.results import summarize
     cfg = load_config(CONFIG)
     out = {}
-    for mode in ("lockstep", "monolithic"):
+    # with the virtual sensors and the navigation filters (as the graph runs them), and without
+    # (rocket-twin fly --no-sensors: the same trajectory)
+    for label, mode, sensors in (("lockstep", "lockstep", True), ("lockstep_no_sensors", "lockstep", False),
+                                 ("monolithic_no_sensors", "monolithic", False)):
         walls = []
         for _ in range(repeats):
             m = Models(cfg)
             t0 = time.perf_counter()
-            r = run_inprocess(cfg, mode=mode, models=m)
+            r = run_inprocess(cfg, mode=mode, models=m, sensors=sensors)
             walls.append(time.perf_counter() - t0)
-        out[mode] = {"wall_s": statistics.median(walls), "sim_s": float(r.t[-1]), "steps": len(r.t),
-                     "us_per_step": 1e6 * statistics.median(walls) / len(r.t)}
-        print(f"  in-process {mode}: {statistics.median(walls):.2f} s wall for {r.t[-1]:.1f} s "
+        out[label] = {"wall_s": statistics.median(walls), "sim_s": float(r.t[-1]), "steps": len(r.t),
+                      "us_per_step": 1e6 * statistics.median(walls) / len(r.t)}
+        print(f"  in-process {label}: {statistics.median(walls):.2f} s wall for {r.t[-1]:.1f} s "
               f"({r.t[-1] / statistics.median(walls):.0f}x real time)", flush=True)
     # co-simulation error: each scheme at the default step vs the monolithic reference at 8 sub-steps
     ref_cfg = cfg.model_copy(update={"mission": cfg.mission.model_copy(update={"integration_substeps": 8})})
-    ref = summarize(run_inprocess(ref_cfg, mode="monolithic"))
+    ref = summarize(run_inprocess(ref_cfg, mode="monolithic", sensors=False))
     err = {}
     for scheme in ("coefficient_hold", "load_hold"):
         c = cfg.model_copy(update={"mission": cfg.mission.model_copy(update={"co_simulation": scheme})})
-        s = summarize(run_inprocess(c))
+        s = summarize(run_inprocess(c, sensors=False))
         err[scheme] = {"apogee_m": s.apogee_m, "apogee_error_m": s.apogee_m - ref.apogee_m,
                        "max_speed_error_mps": s.max_speed_mps - ref.max_speed_mps,
                        "touchdown_time_error_s": s.touchdown_time_s - ref.touchdown_time_s}
@@ -100,6 +103,11 @@ def main(argv=None):
               "date": time.strftime("%Y-%m-%d")}
     print("in-process runner", flush=True)
     result["inprocess"] = bench_inprocess(args.repeats)
+    if args.skip_graph and args.out.is_file():
+        old = json.loads(args.out.read_text())
+        if "graph" in old:                       # keep the last graph measurement
+            result["graph"] = old["graph"]
+            result["graph_measured_by"] = old.get("graph_measured_by", old.get("command"))
     if not args.skip_graph:
         print("node graph (lockstep, default exchange step 10 ms)", flush=True)
         with tempfile.TemporaryDirectory() as tmp:

@@ -1,7 +1,7 @@
 """rocket-twin: command-line entry of the digital twin.
 
   rocket-twin run      [--config FILE] [--name NAME] [--runs-dir DIR]   fly through the node graph, record MCAP
-  rocket-twin fly      [--config FILE] [--mode lockstep|monolithic]     fly in one process (no DDS)
+  rocket-twin fly      [--config FILE] [--mode lockstep|monolithic] [--no-sensors]  fly in one process (no DDS)
   rocket-twin validate [--config FILE]                                   check a mission file
   rocket-twin summary  FILE.mcap                                         summary of a recorded run
   rocket-twin replay   FILE.mcap [--rate R]                              republish a recorded run (R x sim time, 0 = fast)
@@ -102,6 +102,8 @@ def main(argv=None) -> int:
             p.add_argument("--domain-id", type=int, default=None)
         if name == "fly":
             p.add_argument("--mode", choices=("lockstep", "monolithic"), default="lockstep")
+            p.add_argument("--no-sensors", action="store_true",
+                           help="skip the virtual sensors and navigation (same trajectory, about 5 x faster)")
     p = sub.add_parser("summary")
     p.add_argument("mcap", type=Path)
     p = sub.add_parser("aero")
@@ -175,7 +177,7 @@ def main(argv=None) -> int:
         print(f"figures and structure_report.json in {args.out}")
         return 0
     from .inprocess import run_inprocess
-    res = run_inprocess(cfg, mode=args.mode, models=models)
+    res = run_inprocess(cfg, mode=args.mode, models=models, sensors=not args.no_sensors)
     s = summarize(res)
     out = Path(args.runs_dir or cfg.recorder.output_dir) / (args.name or cfg.mission.name + f"_inprocess_{args.mode}")
     out.mkdir(parents=True, exist_ok=True)

@@ -62,7 +62,7 @@ class Monolithic:
         return (f[0] + p[0] + df[0], f[1] + p[1] + df[1], f[2] + p[2] + df[2]), (m[0] + dm[0], m[1] + dm[1], m[2] + dm[2])
 
 
-def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | None = None):
+def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | None = None, sensors: bool = True):
     """Fly a mission in one process.
 
     Parameters
@@ -71,6 +71,9 @@ def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | No
     mode : 'lockstep' or 'monolithic'
     on_step : callable(k, state, env, aero, rec, sensors, events, elastic), optional
         Called once per exchange step with every model output of that step.
+    sensors : False skips the virtual sensors and the navigation filters (they do not act on the
+        flight, so the trajectory is the same; ``sensors`` is then None in on_step). They cost
+        about four fifths of the in-process run.
 
     Returns
     -------
@@ -87,7 +90,7 @@ def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | No
         env = m.environment.step(vs)                 # 2
         aero, elastic = m.aeroelastic.step(vs, m.aero.step(vs, env))   # 3
         rs, rec, ev_r = m.recovery.step(rs, vs, env)  # 4
-        sens = m.sensor.step(vs, env)                # 5
+        sens = m.sensor.step(vs, env) if sensors else None   # 5
         events = pending + ev_r
         rec_rows.add(vs, aero)
         rec_rows.events.extend(events)
@@ -98,4 +101,4 @@ def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | No
         loads = Monolithic(m, rec.chute, env, elastic) if mode == "monolithic" else None
         s, pending = dyn.advance(s, aero, rec, env, loads=loads)   # 7
     return rec_rows.result(final_state=s.y, seed=cfg.mission.seed, config_name=cfg.mission.name,
-                           imu_saturated_samples=m.sensor.accel.saturated)
+                           imu_saturated_samples=m.sensor.accel.saturated if sensors else -1)
