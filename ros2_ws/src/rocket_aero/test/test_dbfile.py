@@ -11,17 +11,13 @@ from rocket_aero.dbfile import FORMAT, apply_overrides, load_database, load_tabl
 from rocket_aero.generator import Generator
 from rocket_aero.model import AeroModel
 from rocket_core.config import load_config
-from rocket_dynamics.mass import MassModel
-from rocket_dynamics.motor import load_motor
 
 CONFIG = Path(__file__).resolve().parents[2] / "rocket_bringup" / "config" / "ad_astra_ii.yaml"
 
 
 @pytest.fixture(scope="module")
-def generated():
-    cfg = load_config(CONFIG)
-    v = cfg.vehicle
-    mm = MassModel(v, load_motor(cfg.resolve(v.motor.eng_file), cfg.resolve(v.motor.rse_file)))
+def generated(mission):
+    cfg, mm = mission
     return cfg, mm, Generator(cfg, mm).build()
 
 

@@ -1,25 +1,15 @@
 """Semi-empirical generator against closed forms (slender-body nose, thin-wing theory, Barrowman fins)."""
 import math
-from pathlib import Path
 
 import pytest
 
 from rocket_aero.generator import Generator, fin_cna_single
 from rocket_aero.supersonic import fin_supersonic_slope
-from rocket_core.config import load_config
-from rocket_core.geometry import FinPlanform
-from rocket_dynamics.mass import MassModel
-from rocket_dynamics.motor import load_motor
-
-CONFIG = Path(__file__).resolve().parents[2] / "rocket_bringup" / "config" / "ad_astra_ii.yaml"
 
 
 @pytest.fixture(scope="module")
-def gen():
-    cfg = load_config(CONFIG)
-    v = cfg.vehicle
-    motor = load_motor(cfg.resolve(v.motor.eng_file), cfg.resolve(v.motor.rse_file))
-    return Generator(cfg, MassModel(v, motor))
+def gen(mission):
+    return Generator(*mission)
 
 
 def test_nose_normal_force_slope_is_two_per_radian(gen):

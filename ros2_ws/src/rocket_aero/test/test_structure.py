@@ -1,6 +1,5 @@
 """Beam FE model, modes, time-varying basis, load mapping, modal dynamics, model updating."""
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,18 +9,12 @@ from rocket_aero.loadmap import mpr_matrix, resultant
 from rocket_aero.modal import ModalIntegrator, TimeVaryingModes, damped_step
 from rocket_aero.model_update import fit, frequencies
 from rocket_aero.structure import Beam, VehicleStructure, elastic_modes, mass_properties
-from rocket_core.config import config_from_dict, load_config
-from rocket_dynamics.mass import MassModel
-from rocket_dynamics.motor import load_motor
-
-CONFIG = Path(__file__).resolve().parents[2] / "rocket_bringup" / "config" / "ad_astra_ii.yaml"
+from rocket_core.config import config_from_dict
 
 
 @pytest.fixture(scope="module")
-def vehicle():
-    cfg = load_config(CONFIG)
-    v = cfg.vehicle
-    mm = MassModel(v, load_motor(cfg.resolve(v.motor.eng_file), cfg.resolve(v.motor.rse_file)))
+def vehicle(mission):
+    cfg, mm = mission
     return cfg, mm, VehicleStructure(cfg, mm)
 
 

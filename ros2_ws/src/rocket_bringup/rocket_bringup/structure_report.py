@@ -14,7 +14,6 @@ from pathlib import Path
 
 import numpy as np
 
-from rocket_aero.aeroelastic import AeroelasticModel
 from rocket_aero.modal import TimeVaryingModes
 from rocket_aero.model_update import describe, fit, frequencies
 from rocket_aero.structure import VehicleStructure
