@@ -33,7 +33,8 @@ def test_writer_output_reads_back_with_rosbags_and_log_time_is_the_stamp(tmp_pat
     assert is_complete(w.path) and (tmp_path / "metadata.yaml").is_file()
     with AnyReader([w.path]) as r:
         rows = [(ts, r.deserialize(raw, c.msgtype)) for c, ts, raw in r.messages()]
-        assert r.connections[0].ext.offered_qos_profiles[0].depth == 100
+        from rocket_core.schedule import QOS
+        assert r.connections[0].ext.offered_qos_profiles[0].depth == QOS["sensor"][2]   # the offered QoS survives
     assert len(rows) == 50
     assert rows[7][0] == 70_000_000 and rows[7][1].linear_acceleration.z == 9.80665
     assert stamp_ns(_imu_bytes(1_234_000_000)) == 1_234_000_000
