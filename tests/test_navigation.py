@@ -8,29 +8,25 @@ import math
 import numpy as np
 import pytest
 
-from rocket_bringup.inprocess import Models, run_inprocess
-from rocket_bringup.nav_eval import _series
+from rocket_bringup.inprocess import Models
+from rocket_bringup.nav_eval import live
 from rocket_virtual_sensor import evaluation as ev
 
 
 @pytest.fixture(scope="module")
 def flight(default_cfg):
+    """The nominal flight through the evaluation command's live path, with the samples the tests read."""
     m = Models(default_cfg)
-    rec = dict(speed=[], imu=[], gnss=[], truth=[], ekf=[], dr=[])
+    rec = dict(speed=[], imu=[], gnss=[])
 
-    def on_step(k, vs, env, aero, r, sens, events, el):
+    def also(k, vs, env, aero, r, sens, events, el):
         rec["speed"].append((vs.t, math.sqrt(sum(v * v for v in vs.velocity_ned)), vs.altitude_m))
         for s in sens.imu:
             rec["imu"].append((s.t, s.saturated, *s.linear_acceleration))
         if sens.gnss is not None:
             rec["gnss"].append((sens.gnss.t, sens.gnss.t_measured, sens.gnss.status))
-        o = sens.truth
-        rec["truth"].append((o.t, o.position_enu, o.orientation_flu_enu, o.velocity_flu))
-        if sens.nav is not None:
-            for key, s in (("ekf", sens.nav), ("dr", sens.dead_reckoning)):
-                rec[key].append((s.t, s.position_enu, s.orientation_flu_enu, s.velocity_flu, s.pose_covariance))
-    res = run_inprocess(default_cfg, on_step=on_step, models=m)
-    return m, res, rec
+    rec["series"], result = live(default_cfg, m, also=also)
+    return m, result, rec
 
 
 def test_saturation_and_quantisation_show_in_the_boost(flight, default_cfg):
@@ -67,12 +63,10 @@ def test_gnss_outage_follows_the_export_limit_and_the_reacquisition_time(flight,
 
 
 def test_ekf_beats_dead_reckoning_through_the_outage_and_is_consistent(flight):
-    m, _, rec = flight
-    truth, ekf, dr = _series(rec["truth"], False), _series(rec["ekf"], True), _series(rec["dr"], False)
-    fx = np.array(rec["gnss"])
-    out = ev.outages_from_status(fx[:, 1], fx[:, 2])
-    rows = ev.summarize(ev.errors(truth, ekf), ev.errors(truth, dr), out)
+    _, _, rec = flight
+    truth, ekf, dr, outages, _ = rec["series"]
+    rows = ev.summarize(ev.errors(truth, ekf), ev.errors(truth, dr), outages)
     o = rows["outages"][0]
-    assert o["ratio"] >= 5.0, o
+    assert len(outages) == 1 and o["ratio"] >= 5.0, o
     # the position NEES stays inside the chi-square(3) 95 % interval for most of the flight
     assert rows["ekf"]["nees_fraction_in_95"] > 0.8

@@ -8,7 +8,6 @@ from rocket_msgs.msg import AeroelasticState, AeroLoads, Environment, RocketStat
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import Participant, spin_node
 from rocket_dynamics.mass import MassModel
-from rocket_dynamics.motor import load_motor
 
 from .aeroelastic import AeroelasticModel
 from .model import AeroModel
@@ -18,10 +17,7 @@ class AeroNode(Participant):
     def __init__(self):
         super().__init__("aero", {"state": RocketState, "environment": Environment},
                          {"aero_loads": AeroLoads, "aeroelastic": AeroelasticState})
-        v = self.cfg.vehicle
-        motor = load_motor(self.cfg.resolve(v.motor.eng_file),
-                           self.cfg.resolve(v.motor.rse_file) if v.motor.rse_file else None)
-        mass = MassModel(v, motor)
+        mass = MassModel.from_config(self.cfg)
         self.model = AeroModel(self.cfg, mass)
         self.elastic = AeroelasticModel(self.cfg, mass)
 

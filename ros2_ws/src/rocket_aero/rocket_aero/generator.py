@@ -173,6 +173,7 @@ class Generator:
         self.mass_model = mass_model
         self.le = v.fins.leading_edge
         self.cant = math.radians(v.fins.cant_deg)
+        self._dist_cache = {}          # Mach -> linear-theory body distribution
 
     # ------------------------------------------------------------------ normal force
     def components(self, m):
@@ -210,11 +211,10 @@ class Generator:
     def body_distribution(self, m):
         """(x [m], dC_N,alpha/dx [1/(rad m)]) along the body at Mach m > 1 (linear theory), cached."""
         key = round(float(m), 9)
-        cache = self.__dict__.setdefault("_dist_cache", {})
-        if key not in cache:
+        if key not in self._dist_cache:
             x = np.linspace(0.0, self.out.length, 6001)
-            cache[key] = body_normal_force_distribution(x, self.out.r(x), m, self.a_ref)
-        return cache[key]
+            self._dist_cache[key] = body_normal_force_distribution(x, self.out.r(x), m, self.a_ref)
+        return self._dist_cache[key]
 
     def _body_distribution_or_none(self, m):
         """The linear-theory distribution above Mach 1, None below or where the outline is too steep."""

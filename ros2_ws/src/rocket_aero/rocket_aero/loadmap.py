@@ -58,6 +58,7 @@ class LoadShapes:
         edges = np.linspace(0.0, length, n_stations + 1)
         self.stations = 0.5 * (edges[:-1] + edges[1:])
         self.mach = np.asarray(mach_points, dtype=float)
+        self._mach_list = self.mach.tolist()
         fine = np.linspace(0.0, length, 8 * n_stations + 1)
         shapes, cps, fins = [], [], []
         for m in self.mach:
@@ -80,7 +81,7 @@ class LoadShapes:
     def weights(self, mach):
         """(i, w): linear interpolation between Mach points i and i + 1 (clamped), as the database."""
         m = self.mach
-        i = min(max(bisect.bisect_left(m.tolist(), mach) - 1, 0), len(m) - 2)
+        i = min(max(bisect.bisect_left(self._mach_list, mach) - 1, 0), len(m) - 2)
         w = min(max((mach - m[i]) / (m[i + 1] - m[i]), 0.0), 1.0)
         return i, float(w)
 

@@ -9,19 +9,13 @@ from rocket_aero.loadmap import mpr_matrix, resultant
 from rocket_aero.modal import ModalIntegrator, TimeVaryingModes, damped_step
 from rocket_aero.model_update import fit, frequencies
 from rocket_aero.structure import Beam, VehicleStructure, elastic_modes, mass_properties
-from rocket_core.config import config_from_dict
+from rocket_core.config_tools import with_fields
 
 
 @pytest.fixture(scope="module")
 def vehicle(mission):
     cfg, mm = mission
     return cfg, mm, VehicleStructure(cfg, mm)
-
-
-def with_structure(cfg, **structure):
-    d = cfg.model_dump()
-    d["structure"].update(structure)
-    return config_from_dict(d, base_dir=cfg.base_dir)
 
 
 def test_uniform_free_free_beam_matches_the_analytic_frequencies():
@@ -168,7 +162,7 @@ def test_model_updating_recovers_a_known_joint_stiffness(vehicle):
     cfg, mm, _ = vehicle
     joints = [{"position_from_nose_m": 0.695, "stiffness_nm_per_rad": 1e9},
               {"position_from_nose_m": 2.81, "stiffness_nm_per_rad": 1e9}]
-    c2 = with_structure(cfg, joints=joints)
+    c2 = with_fields(cfg, "structure", joints=joints)
     truth = {"joint_stiffness": 3.0e4}
     targets = frequencies(c2, mm, truth, 2)
     res = fit(c2, mm, targets, ["joint_stiffness"], start={"joint_stiffness": 1e7})

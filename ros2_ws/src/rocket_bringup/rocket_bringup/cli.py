@@ -79,7 +79,7 @@ def _navigation(cfg, args, models) -> int:
         if not cfg.sensors.navigation.enabled:
             print("navigation: sensors.navigation.enabled is false in the config", file=sys.stderr)
             return 2
-        data = live(cfg, models)
+        data, _ = live(cfg, models)
         title = f"{cfg.mission.name} (live, in process)"
     rows = evaluate(*data, args.out, title)
     print(format_table(rows))

@@ -12,7 +12,8 @@ from rocket_core.types import FlightEvent
 TOPICS = ("/rocket/state", "/rocket/aero_loads", "/rocket/events", "/imu/data")
 
 
-def _stamp(h) -> float:
+def stamp_s(h) -> float:
+    """A header's stamp [s] (rosbags message)."""
     return h.stamp.sec + h.stamp.nanosec * 1e-9
 
 
@@ -37,14 +38,14 @@ def flight_from_mcap(path: Path, accel_range: float | None = None):
                 if accel_range is not None and max(abs(a.x), abs(a.y), abs(a.z)) >= accel_range * (1 - 1e-9):
                     saturated += 1
             else:
-                events.append(FlightEvent(msg.name, _stamp(msg.header), msg.step, msg.value, msg.source_node))
+                events.append(FlightEvent(msg.name, stamp_s(msg.header), msg.step, msg.value, msg.source_node))
     steps = sorted(set(states) & set(aeros))
     if not steps:
         raise ValueError(f"{path}: no step with both /rocket/state and /rocket/aero_loads")
     rec = RowRecorder()
     for k in steps:
         s, a = states[k], aeros[k]
-        vs = SimpleNamespace(t=_stamp(s.header), latitude_deg=s.latitude_deg, longitude_deg=s.longitude_deg,
+        vs = SimpleNamespace(t=stamp_s(s.header), latitude_deg=s.latitude_deg, longitude_deg=s.longitude_deg,
                              height_agl_m=s.height_agl_m, velocity_ned=tuple(s.velocity_ned_mps), mass=s.mass_kg,
                              thrust=s.thrust_n)
         coef = SimpleNamespace(mach=a.mach, alpha=a.alpha_rad, beta=a.beta_rad, mach_clamped=a.mach_clamped)

@@ -29,7 +29,8 @@ class Models:
         self.aero = AeroModel(cfg, self.dynamics.mass)
         self.aeroelastic = AeroelasticModel(cfg, self.dynamics.mass)
         self.recovery = RecoveryModel(cfg)
-        self.sensor = SensorModel(cfg, self.dynamics.earth.omega, build_navigation(cfg, self.dynamics.earth))
+        self.sensor = SensorModel(cfg, self.dynamics.earth.omega,
+                                  build_navigation(cfg, self.dynamics.earth, self.dynamics.mass, self.aero))
 
 
 class Monolithic:

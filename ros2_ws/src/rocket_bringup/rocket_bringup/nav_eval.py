@@ -15,6 +15,8 @@ from rosbags.highlevel import AnyReader
 
 from rocket_virtual_sensor import evaluation as ev
 
+from .flight_from_mcap import stamp_s
+
 NAV_TOPICS = ("/ground_truth/odom", "/nav/odom", "/nav/dead_reckoning", "/gnss/fix")
 
 
@@ -27,12 +29,17 @@ def _series(rows, with_cov):
     return ev.Series(t, pos, q, v, cov)
 
 
-def live(cfg, models=None):
-    """(truth, ekf, dr, outages, flight end) from an in-process flight."""
+def live(cfg, models=None, also=None):
+    """((truth, ekf, dr, outages, flight end), FlightResult) of an in-process flight.
+
+    also: callable with run_inprocess's on_step arguments, called at every step as well.
+    """
     from .inprocess import run_inprocess
     truth, ekf, dr, gnss = [], [], [], []
 
     def on_step(k, vs, env, aero, rec, sens, events, el):
+        if also is not None:
+            also(k, vs, env, aero, rec, sens, events, el)
         o = sens.truth
         truth.append((o.t, o.position_enu, o.orientation_flu_enu, o.velocity_flu))
         if sens.gnss is not None:
@@ -40,14 +47,10 @@ def live(cfg, models=None):
         if sens.nav is not None:
             for dst, s in ((ekf, sens.nav), (dr, sens.dead_reckoning)):
                 dst.append((s.t, s.position_enu, s.orientation_flu_enu, s.velocity_flu, s.pose_covariance))
-    run_inprocess(cfg, on_step=on_step, models=models)
+    result = run_inprocess(cfg, on_step=on_step, models=models)
     g = np.array(gnss)
     return (_series(truth, False), _series(ekf, True), _series(dr, False),
-            ev.outages_from_status(g[:, 0], g[:, 1]), truth[-1][0])
-
-
-def _stamp(h):
-    return h.stamp.sec + h.stamp.nanosec * 1e-9
+            ev.outages_from_status(g[:, 0], g[:, 1]), truth[-1][0]), result
 
 
 def from_mcap(path: Path, latency_s: float = 0.0):
@@ -61,10 +64,10 @@ def from_mcap(path: Path, latency_s: float = 0.0):
         for conn, _, raw in reader.messages(connections=conns):
             m = reader.deserialize(raw, conn.msgtype)
             if conn.topic == "/gnss/fix":
-                rows[conn.topic].append((_stamp(m.header) - latency_s, m.status.status))
+                rows[conn.topic].append((stamp_s(m.header) - latency_s, m.status.status))
                 continue
             p, q, v = m.pose.pose.position, m.pose.pose.orientation, m.twist.twist.linear
-            rows[conn.topic].append((_stamp(m.header), (p.x, p.y, p.z), (q.w, q.x, q.y, q.z), (v.x, v.y, v.z),
+            rows[conn.topic].append((stamp_s(m.header), (p.x, p.y, p.z), (q.w, q.x, q.y, q.z), (v.x, v.y, v.z),
                                      tuple(m.pose.covariance)))
     for k in rows:
         rows[k].sort(key=lambda r: r[0])

@@ -17,18 +17,12 @@ import numpy as np
 from rocket_aero.modal import TimeVaryingModes
 from rocket_aero.model_update import describe, fit, frequencies
 from rocket_aero.structure import VehicleStructure
-from rocket_core.config import config_from_dict
+from rocket_core.config_tools import with_fields
 from rocket_core.results import summarize
 
 PAPER_TABLE13_MEDIUM_HZ = (11.952, 14.946, 41.452, 43.605, 55.274)
 PAPER_TABLE9_PAYLOAD_IYY = 176.0418431
 MESH_SIZES_M = (0.30, 0.15, 0.075, 0.03, 0.01482, 0.01)
-
-
-def _with(cfg, section, **fields):
-    d = cfg.model_dump()
-    d[section].update(fields)
-    return config_from_dict(d, base_dir=cfg.base_dir)
 
 
 def paired(freqs):
@@ -115,7 +109,7 @@ def updating(cfg, mm):
     joints = [{"position_from_nose_m": cfg.vehicle.nose.length_m, "stiffness_nm_per_rad": 1e9},
               {"position_from_nose_m": cfg.vehicle.nose.length_m + cfg.vehicle.body.length_m,
                "stiffness_nm_per_rad": 1e9}]
-    cj = _with(cfg, "structure", joints=joints)
+    cj = with_fields(cfg, "structure", joints=joints)
     truth = {"joint_stiffness": 3.0e4}
     rt = fit(cj, mm, frequencies(cj, mm, truth, 2), ["joint_stiffness"], start={"joint_stiffness": 1e7})
     paper_joint = fit(cj, mm, [PAPER_TABLE13_MEDIUM_HZ[0]], ["joint_stiffness"])
@@ -137,7 +131,7 @@ def updating(cfg, mm):
 
 
 def _fly(cfg, coupling, run_inprocess):
-    c = _with(cfg, "structure", coupling=coupling)
+    c = with_fields(cfg, "structure", coupling=coupling)
     rows = []
 
     def on_step(k, vs, env, aero, rec, sens, events, el):
@@ -151,7 +145,7 @@ def flight_study(cfg, out_dir, plt, run_inprocess, models):
     out = {}
     runs = {}
     for label, base in (("nominal", cfg),
-                        ("moderate turbulence", _with(cfg, "environment", turbulence={
+                        ("moderate turbulence", with_fields(cfg, "environment", turbulence={
                             **cfg.environment.turbulence.model_dump(), "enabled": True}))):
         for coupling in ("none", "one_way", "two_way"):
             s, r = _fly(base, coupling, run_inprocess)

@@ -32,3 +32,11 @@ def derived_config(source: str | Path, out: str | Path, overrides: dict | None =
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(yaml.safe_dump(data, sort_keys=False))
     return out
+
+
+def with_fields(cfg, section: str, **fields):
+    """A validated copy of a MissionConfig with fields of one section replaced (in memory)."""
+    from .config import config_from_dict
+    data = cfg.model_dump()
+    data[section].update(fields)
+    return config_from_dict(data, base_dir=cfg.base_dir)

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 
 import numpy as np
 
@@ -33,7 +33,6 @@ class FlightResult:
     config_name: str = ""
     mach_clamped_steps: int = 0
     imu_saturated_samples: int = -1          # -1: not known (no IMU record)
-    extra: dict = field(default_factory=dict)
 
 
 class RowRecorder:

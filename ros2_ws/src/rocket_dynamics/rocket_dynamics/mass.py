@@ -16,7 +16,7 @@ import numpy as np
 
 from rocket_core.geometry import FinPlanform, Outline
 
-from .motor import ThrustCurve
+from .motor import ThrustCurve, load_motor
 
 
 @dataclass(frozen=True)
@@ -89,6 +89,12 @@ class MassModel:
     motor : ThrustCurve
         Thrust curve with its propellant-mass column.
     """
+
+    @classmethod
+    def from_config(cls, cfg) -> "MassModel":
+        """The mass model of a mission config, with its motor loaded from the config's files."""
+        m = cfg.vehicle.motor
+        return cls(cfg.vehicle, load_motor(cfg.resolve(m.eng_file), cfg.resolve(m.rse_file) if m.rse_file else None))
 
     def __init__(self, vehicle, motor: ThrustCurve):
         self.motor = motor

@@ -22,7 +22,6 @@ from rocket_core.types import (PHASE_FLIGHT, PHASE_LANDED, PHASE_PAD, PHASE_RAIL
                                VehicleState)
 
 from .mass import MassModel
-from .motor import load_motor
 from .rigid_body import Rail, derivative, rk4_step
 
 
@@ -94,9 +93,8 @@ class DynamicsModel:
     def __init__(self, cfg):
         self.cfg = cfg
         v = cfg.vehicle
-        self.motor = load_motor(cfg.resolve(v.motor.eng_file),
-                                cfg.resolve(v.motor.rse_file) if v.motor.rse_file else None)
-        self.mass = MassModel(v, self.motor)
+        self.mass = MassModel.from_config(cfg)
+        self.motor = self.mass.motor
         self.earth = earth_from_config(cfg)
         self.dt = cfg.mission.exchange_step_s
         self.n_sub = cfg.mission.integration_substeps

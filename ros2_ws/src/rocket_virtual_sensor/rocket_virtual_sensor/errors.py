@@ -22,7 +22,7 @@ def gm_allan_peak_ratio() -> float:
     return float(np.sqrt(var.max()))
 
 
-_GM_PEAK = gm_allan_peak_ratio()
+GM_ALLAN_PEAK = gm_allan_peak_ratio()
 
 
 class InertialTriad:
@@ -42,7 +42,7 @@ class InertialTriad:
         self.rng = rng
         self.sigma_white = cfg.noise_density * math.sqrt(rate_hz)
         self.phi = math.exp(-self.dt / cfg.bias_correlation_time_s)
-        self.sigma_gm = cfg.bias_instability / _GM_PEAK
+        self.sigma_gm = cfg.bias_instability / GM_ALLAN_PEAK
         self.drive_gm = self.sigma_gm * math.sqrt(1.0 - self.phi ** 2)
         self.drive_rw = cfg.bias_random_walk * math.sqrt(self.dt)
         self.bias0 = rng.normal(0.0, 1.0, 3) * cfg.bias_turn_on_sigma

@@ -13,14 +13,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rocket_core import frames
+
 CHI2_3DOF_95 = (0.2158, 9.3484)     # chi-square 2.5 % and 97.5 % points, 3 degrees of freedom
 
 
 def quat_to_dcm(q):
-    w, x, y, z = q
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+    return np.array(frames.quat_to_dcm(q))
 
 
 @dataclass

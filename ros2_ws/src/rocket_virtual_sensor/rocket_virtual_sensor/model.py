@@ -19,7 +19,7 @@ Ground truth: pose of the CG in the launch-site ENU frame ('map'), body FLU ('ba
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Optional
 
 import numpy as np
@@ -143,7 +143,6 @@ class SensorOutputs:
     mag: Optional[MagSample] = None
     nav: object = None             # rocket_virtual_sensor.navigation.NavEstimate (filter)
     dead_reckoning: object = None  # the same, IMU only
-    extra: dict = field(default_factory=dict)
 
 
 def _cross(a, b):
@@ -152,7 +151,8 @@ def _cross(a, b):
                      a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1)
 
 
-def _every(rate_hz, dt):
+def every_steps(rate_hz, dt):
+    """Exchange steps per sample of a sensor or output at rate_hz (the config checks it is whole)."""
     return max(1, int(round(1.0 / (rate_hz * dt))))
 
 
@@ -189,7 +189,7 @@ class SensorModel:
     """All virtual sensors of one mission config (and the navigation filters when enabled)."""
 
     def __init__(self, cfg, earth_omega: float, navigation=None):
-        """navigation: a Navigator, or a callable(first_state) -> Navigator (see build_navigation)."""
+        """navigation: callable(first state, this model) -> Navigator (build_navigation), or None."""
         s = cfg.sensors
         self.cfg = cfg
         self.imu_cfg, self.gnss_cfg, self.baro_cfg, self.mag_cfg = s.imu, s.gnss, s.baro, s.mag
@@ -197,9 +197,9 @@ class SensorModel:
         self.n_imu = int(round(s.imu.rate_hz * dt))
         self.accel = InertialTriad(s.imu.accel, s.imu.rate_hz, stream(cfg.mission.seed, "virtual_sensor/accel"))
         self.gyro = InertialTriad(s.imu.gyro, s.imu.rate_hz, stream(cfg.mission.seed, "virtual_sensor/gyro"))
-        self.gnss_every = _every(s.gnss.rate_hz, dt)
-        self.baro_every = _every(s.baro.rate_hz, dt)
-        self.mag_every = _every(s.mag.rate_hz, dt)
+        self.gnss_every = every_steps(s.gnss.rate_hz, dt)
+        self.baro_every = every_steps(s.baro.rate_hz, dt)
+        self.mag_every = every_steps(s.mag.rate_hz, dt)
         self.rng_gnss = stream(cfg.mission.seed, "virtual_sensor/gnss")
         self.rng_baro = stream(cfg.mission.seed, "virtual_sensor/baro")
         self.rng_mag = stream(cfg.mission.seed, "virtual_sensor/mag")
@@ -218,7 +218,8 @@ class SensorModel:
         self.hard_iron = np.asarray(s.mag.hard_iron_t, dtype=float)
         from pygeomag import GeoMag
         self.wmm = GeoMag(coefficients_file="wmm/WMM_2025.COF")
-        self.navigation = navigation
+        self._make_navigation = navigation
+        self.navigation = None         # built at the pad, from the first state
 
     # ------------------------------------------------------------------ IMU
     def _imu_truth(self, state):
@@ -330,14 +331,14 @@ class SensorModel:
         baro = self._baro(state, env) if env is not None else None
         mag = self._mag(state)
         self.prev = state
-        out = SensorOutputs(imu, gnss, self.truth(state), baro, mag)
-        if self.navigation is not None:
-            if callable(self.navigation) and not hasattr(self.navigation, "step"):
-                self.navigation = self.navigation(state, self)     # built at the pad, from the first state
+        nav = dr = None
+        if self._make_navigation is not None:
+            if self.navigation is None:
+                self.navigation = self._make_navigation(state, self)
             nav, dr = self.navigation.step(state.step, state.t, imu, gnss, baro, mag)
-            if nav is not None:
-                out = SensorOutputs(imu, gnss, out.truth, baro, mag, self.local.odometry(nav), self.local.odometry(dr))
-        return out
+        if nav is not None:
+            nav, dr = self.local.odometry(nav), self.local.odometry(dr)
+        return SensorOutputs(imu, gnss, self.truth(state), baro, mag, nav, dr)
 
     def truth(self, state) -> TruthOdometry:
         lf = self.local
@@ -347,14 +348,24 @@ class SensorModel:
         return TruthOdometry(state.t, tuple(lf.position_enu(state.position_ecef)), lf.orientation_flu_enu(c_be),
                              tuple(c_be.T @ np.asarray(state.velocity_ecef)), tuple(w_rel))
 
-def build_navigation(cfg, earth):
-    """The factory SensorModel calls with the first (pad) state, or None when navigation is off."""
+def build_navigation(cfg, earth, mass_model=None, aero_model=None):
+    """The factory SensorModel calls with the first (pad) state, or None when navigation is off.
+
+    mass_model, aero_model: the twin's, where the caller has them (else built from the config).
+    """
     if not cfg.sensors.navigation.enabled:
         return None
     from .navigation import Navigator, imu_to_cg, model_specific_force, pad_from_state
-    model_f = model_specific_force(cfg) if cfg.sensors.navigation.use_model else None
-
-    lever = imu_to_cg(cfg)
+    if mass_model is None:
+        from rocket_dynamics.mass import MassModel
+        mass_model = MassModel.from_config(cfg)
+    model_f = None
+    if cfg.sensors.navigation.use_model:
+        if aero_model is None:
+            from rocket_aero.model import AeroModel
+            aero_model = AeroModel(cfg, mass_model)
+        model_f = model_specific_force(mass_model, aero_model)
+    lever = imu_to_cg(cfg, mass_model)
 
     def make(state, model):
         return Navigator(cfg, earth, pad_from_state(state, lever(state.t)),

@@ -30,8 +30,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from rocket_core import frames
+from rocket_core.earth import WGS84_GM
+
+from .errors import GM_ALLAN_PEAK
+from .model import LocalFrame, every_steps
 
 OMEGA_E = 7.292115e-5
+ENU_TO_NED = LocalFrame.NED_TO_ENU          # the axis swap is its own inverse
 
 
 def cross3(a, b):
@@ -128,10 +133,9 @@ class Navigator:
 
     def __init__(self, cfg, earth, pad, rng, model_specific_force=None, lever=None, field_ned=None):
         s = cfg.sensors
-        self.cfg = cfg
         self.nav = s.navigation
         self.imu_dt = 1.0 / s.imu.rate_hz
-        self.every = max(1, int(round(1.0 / (s.navigation.rate_hz * cfg.mission.exchange_step_s))))
+        self.every = every_steps(s.navigation.rate_hz, cfg.mission.exchange_step_s)
         self.model_f = model_specific_force if s.navigation.use_model else None
         self.range_a = s.imu.accel.range
         ac, gc = s.imu.accel, s.imu.gyro
@@ -139,8 +143,9 @@ class Navigator:
         self.q_a = (k * ac.noise_density) ** 2 + (ac.bias_instability / 10.0) ** 2
         self.q_g = (k * gc.noise_density) ** 2
         # bias and calibration states: random walks sized by the instability over its time
-        self.q_ba = 2 * (ac.bias_instability / 0.617) ** 2 / ac.bias_correlation_time_s + ac.bias_random_walk ** 2
-        self.q_bg = (2 * (gc.bias_instability / 0.617) ** 2 / gc.bias_correlation_time_s + gc.bias_random_walk ** 2
+        self.q_ba = (2 * (ac.bias_instability / GM_ALLAN_PEAK) ** 2 / ac.bias_correlation_time_s
+                     + ac.bias_random_walk ** 2)
+        self.q_bg = (2 * (gc.bias_instability / GM_ALLAN_PEAK) ** 2 / gc.bias_correlation_time_s + gc.bias_random_walk ** 2
                      + (gc.g_sensitivity * 20.0) ** 2)
         self.q_sf = (1e-4) ** 2
         p0, c0 = np.array(pad[0], dtype=float), np.array(pad[1], dtype=float)
@@ -209,8 +214,7 @@ class Navigator:
         F[0:3, 3:6] = np.eye(3)
         r = self.ekf.p
         rn = np.linalg.norm(r)
-        mu = 3.986004418e14
-        F[3:6, 0:3] = -mu / rn ** 3 * (np.eye(3) - 3.0 * np.outer(r, r) / rn ** 2)
+        F[3:6, 0:3] = -WGS84_GM / rn ** 3 * (np.eye(3) - 3.0 * np.outer(r, r) / rn ** 2)   # gravity gradient
         F[3:6, 3:6] = -2.0 * skew(self.ekf.w_ie)
         F[3:6, 6:9] = -skew(f_e)
         F[3:6, 9:12] = -c * keep
@@ -258,8 +262,9 @@ class Navigator:
 
     def _cg(self, t, p, v, c):
         """CG position and velocity from the IMU point's (the lever arm rotates with the body)."""
-        r = c @ self.lever(t)
-        return p + r, v + c @ cross3(self.w_last, self.lever(t)), r
+        arm = self.lever(t)
+        r = c @ arm
+        return p + r, v + c @ cross3(self.w_last, arm), r
 
     def _gnss(self, fix):
         if fix.status != 0:
@@ -267,7 +272,7 @@ class Navigator:
         lat, lon = math.radians(fix.latitude_deg), math.radians(fix.longitude_deg)
         z = np.array(frames.geodetic_to_ecef(lat, lon, fix.altitude_m))
         c_en = np.array(frames.dcm_ned_to_ecef(lat, lon))
-        c_enu_e = c_en @ np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])   # ENU -> ECEF
+        c_enu_e = c_en @ ENU_TO_NED                                  # ENU -> ECEF
         hv, vv, sv = self.gnss_var
         p_then, v_then = self._past(fix.t_measured)
         p_cg, v_cg, r = self._cg(fix.t_measured, p_then, v_then, self.ekf.c)
@@ -278,6 +283,7 @@ class Navigator:
         H[:, 6:9] = -skew(r)
         self._update(z - p_cg, H, R)
         if not math.isnan(fix.velocity_enu[0]):
+            # sequential update: the past as the position update has just corrected it
             p_then, v_then = self._past(fix.t_measured)
             _, v_cg, _ = self._cg(fix.t_measured, p_then, v_then, self.ekf.c)
             zv = c_enu_e @ np.array(fix.velocity_enu)
@@ -364,17 +370,11 @@ class Navigator:
         return ekf, dr
 
 
-def model_specific_force(cfg):
+def model_specific_force(mass, aero):
     """The twin's axial specific force (t, speed, height) -> (thrust - drag) / mass [m/s^2]:
-    motor file, mass model, the database's C_A at the estimated Mach (US76, no wind)."""
-    from rocket_aero.model import AeroModel
-    from rocket_dynamics.mass import MassModel
-    from rocket_dynamics.motor import load_motor
+    the motor's thrust, the mass model, the database's C_A at the estimated Mach (US76, no wind)."""
     from rocket_env.atmosphere import us76
-    v = cfg.vehicle
-    motor = load_motor(cfg.resolve(v.motor.eng_file), cfg.resolve(v.motor.rse_file) if v.motor.rse_file else None)
-    mass = MassModel(v, motor)
-    aero = AeroModel(cfg, mass)
+    motor = mass.motor
     s_ref = aero.db.s_ref
 
     def f(t, speed, height):
@@ -389,19 +389,14 @@ def model_specific_force(cfg):
 
 def pad_from_state(state, cg_from_imu):
     """(IMU position ECEF, C body FLU -> ECEF) of the vehicle at rest on the rail (the surveyed pad)."""
-    c = np.array(frames.quat_to_dcm(state.q_body_to_ecef)) @ np.diag([1.0, -1.0, -1.0])
+    c = np.array(frames.quat_to_dcm(state.q_body_to_ecef)) @ LocalFrame.FRD_TO_FLU
     return np.array(state.position_ecef) - c @ cg_from_imu, c
 
 
-def imu_to_cg(cfg):
+def imu_to_cg(cfg, mass):
     """t -> the CG's position relative to the IMU in body FLU [m], from the mass model (the CG moves
     aft to fore as the propellant burns); GNSS, barometer and the published solution refer to the CG."""
-    from rocket_dynamics.mass import MassModel
-    from rocket_dynamics.motor import load_motor
-    v = cfg.vehicle
     imu = cfg.sensors.imu
-    motor = load_motor(cfg.resolve(v.motor.eng_file), cfg.resolve(v.motor.rse_file) if v.motor.rse_file else None)
-    mass = MassModel(v, motor)
     y, z = imu.radial_offset_m
 
     def r(t):
