@@ -10,7 +10,7 @@ ENVSH := source $(VENV)/bin/activate && export AMENT_PREFIX_PATH=$(CURDIR)/$(VEN
 RUNSH := source $(VENV)/bin/activate && source $(WS)/install/setup.sh
 CONFIG ?= $(WS)/src/rocket_bringup/config/ad_astra_ii.yaml
 
-.PHONY: setup build run fly test test-fast bench clean
+.PHONY: setup build run fly mc test test-fast bench bench-mc clean
 
 setup: $(STAMP)
 $(STAMP): requirements/ros.txt requirements/python.txt requirements/no-deps.txt tools/setup_venv.sh
@@ -26,6 +26,9 @@ run: $(BUILD)
 
 fly: $(BUILD)
 	$(RUNSH) && python -m rocket_bringup.cli fly --config $(CONFIG)
+
+mc: $(BUILD)
+	$(RUNSH) && python -m rocket_bringup.cli mc --config $(CONFIG) --flights $(or $(FLIGHTS),1000)
 
 test: $(BUILD)
 	$(RUNSH) && python -m pytest -q

@@ -16,3 +16,10 @@ def default_config_path():
 def default_cfg():
     from rocket_core.config import load_config
     return load_config(DEFAULT_CONFIG)
+
+
+@pytest.fixture(scope="session")
+def nominal_inprocess(default_cfg):
+    """The default mission flown once in process (lockstep, with the sensors), shared by the tests."""
+    from rocket_bringup.inprocess import run_inprocess
+    return run_inprocess(default_cfg)

@@ -88,8 +88,8 @@ def test_mcap_is_rosbag2_shaped(nominal):
     assert (nominal.run_dir / "metadata.yaml").is_file()
 
 
-def test_graph_equals_in_process_runner(nominal, default_cfg):
-    ref = run_inprocess(default_cfg)
+def test_graph_equals_in_process_runner(nominal, nominal_inprocess):
+    ref = nominal_inprocess
     got = flight_from_mcap(nominal.mcap)
     assert len(got.t) == len(ref.t)
     for a, b in zip(got.final_state, ref.final_state):

@@ -3,7 +3,6 @@ import math
 
 import pytest
 
-from rocket_bringup.inprocess import run_inprocess
 from rocket_core.results import format_summary, summarize
 
 PAPER_MAX_SPEED = 566.0      # m/s, Section 3.7
@@ -11,8 +10,8 @@ PAPER_MAX_MACH = 1.66
 
 
 @pytest.fixture(scope="module")
-def nominal(default_cfg):
-    return run_inprocess(default_cfg)
+def nominal(nominal_inprocess):
+    return nominal_inprocess
 
 
 def test_max_speed_within_5_percent_of_the_paper(nominal):

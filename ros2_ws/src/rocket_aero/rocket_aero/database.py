@@ -11,10 +11,12 @@ lookup says so.
 """
 from __future__ import annotations
 
-import bisect
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from rocket_core.interp import bracket_in, search_in
+from rocket_core.jit import kernel
 
 
 class AeroDatabaseError(ValueError):
@@ -88,10 +90,7 @@ class AeroDatabase:
                 raise AeroDatabaseError(f"{self.meta.get('source', '<in memory>')}: coefficient '{key}' is missing")
         for t in self.tables.values():
             t.validate()
-        self._t = {}
-        for k, t in self.tables.items():
-            self._t[k] = (tuple(tuple(float(v) for v in a) for a in t.axes.values()),
-                          np.asarray(t.data, dtype=float).tolist())
+        self.packed = pack_tables(self.tables)
 
     @classmethod
     def from_grid(cls, s_ref, d_ref, mach, incidence, mass, cg, tables: dict, source="<in memory>"):
@@ -116,23 +115,78 @@ class AeroDatabase:
                             {**self.meta, "replaced": sorted(other.tables)})
 
 
-def _bracket(axis, x):
-    """(i, f, clamped): interval index and fraction of x on an increasing axis, clamped."""
-    n = len(axis)
-    if x <= axis[0]:
-        return 0, 0.0, x < axis[0]
-    if x >= axis[-1]:
-        return n - 2, 1.0, x > axis[-1]
-    i = bisect.bisect_right(axis, x) - 1
-    return i, (x - axis[i]) / (axis[i + 1] - axis[i]), False
+TABLE_IDS = {name: i for i, name in enumerate(TABLES)}
 
 
-def _corner_columns(inc, a):
-    """Incidence indices (j0, j1) whose values define the lookup at |a| (eq. 26 / eq. 28)."""
-    if a >= inc[-1]:
-        return len(inc) - 2, len(inc) - 1
-    j = min(bisect.bisect_right(inc, a) - 1, len(inc) - 2)
-    return j, j + 1
+def pack_tables(tables: dict) -> tuple:
+    """(values, index): every table's axes and data in one flat tuple of floats, and per table id
+    (TABLE_IDS) the row (mass offset, n mass, Mach offset, n Mach, incidence offset, n incidence,
+    data offset, odd parity); n = 0 for an axis the table does not have or a table that is absent.
+    The lookup kernels read only these two, so one flight (tuples) and a compiled batch (arrays)
+    run the same code."""
+    values, index = [], []
+    for name, (axes, parity, _) in TABLES.items():
+        row = [0, 0, 0, 0, 0, 0, 0, 1 if parity == "odd" else 0]
+        t = tables.get(name)
+        if t is not None:
+            for slot, ax_name in ((0, "mass"), (2, "mach"), (4, "incidence")):
+                if ax_name in t.axes:
+                    ax = [float(v) for v in t.axes[ax_name]]
+                    row[slot], row[slot + 1] = len(values), len(ax)
+                    values.extend(ax)
+            row[6] = len(values)
+            values.extend(float(v) for v in np.asarray(t.data, dtype=float).ravel())
+        index.append(tuple(row))
+    return tuple(values), tuple(index)
+
+
+@kernel
+def table_incidence(values, index, tid, mach, incidence, mass):
+    """(value, slope d/d signed incidence [1/rad], Mach clamped) of table tid at (Mach, incidence, mass):
+    across mass first (eq. 27), then Mach (eq. 25), then incidence (eq. 26; eq. 28 beyond the last)."""
+    row = index[tid]
+    mo, nm, ao, na, io, ni, do, odd = row[0], row[1], row[2], row[3], row[4], row[5], row[6], row[7]
+    a = abs(incidence)
+    if a >= values[io + ni - 1]:
+        j0, j1 = ni - 2, ni - 1
+    else:
+        j0 = min(search_in(values, io, ni, a), ni - 2)
+        j1 = j0 + 1
+    i, f, clamped = bracket_in(values, ao, na, mach)
+    if nm > 0:
+        k, g, _ = bracket_in(values, mo, nm, mass)
+        lo, hi = do + k * na * ni, do + (k + 1) * na * ni
+        r00 = values[lo + i * ni + j0] + g * (values[hi + i * ni + j0] - values[lo + i * ni + j0])
+        r01 = values[lo + i * ni + j1] + g * (values[hi + i * ni + j1] - values[lo + i * ni + j1])
+        r10 = values[lo + (i + 1) * ni + j0] + g * (values[hi + (i + 1) * ni + j0] - values[lo + (i + 1) * ni + j0])
+        r11 = values[lo + (i + 1) * ni + j1] + g * (values[hi + (i + 1) * ni + j1] - values[lo + (i + 1) * ni + j1])
+    else:
+        r00, r01 = values[do + i * ni + j0], values[do + i * ni + j1]
+        r10, r11 = values[do + (i + 1) * ni + j0], values[do + (i + 1) * ni + j1]
+    c0 = r00 + f * (r10 - r00)                          # eq. 25
+    c1 = r01 + f * (r11 - r01)
+    slope = (c1 - c0) / (values[io + j1] - values[io + j0])
+    v = c0 + slope * (a - values[io + j0])              # eq. 26 inside, eq. 28 beyond
+    sign = 1.0 if incidence >= 0.0 else -1.0
+    if odd:
+        return sign * v, slope, clamped
+    return v, sign * slope, clamped
+
+
+@kernel
+def table_mach(values, index, tid, mach, mass):
+    """(value, 0, Mach clamped) of a table over Mach (and mass) only, such as the damping derivatives."""
+    row = index[tid]
+    mo, nm, ao, na, do = row[0], row[1], row[2], row[3], row[6]
+    i, f, clamped = bracket_in(values, ao, na, mach)
+    if nm > 0:
+        k, g, _ = bracket_in(values, mo, nm, mass)
+        lo, hi = do + k * na, do + (k + 1) * na
+        v0 = values[lo + i] + g * (values[hi + i] - values[lo + i])
+        v1 = values[lo + i + 1] + g * (values[hi + i + 1] - values[lo + i + 1])
+    else:
+        v0, v1 = values[do + i], values[do + i + 1]
+    return v0 + f * (v1 - v0), 0.0, clamped
 
 
 @dataclass(frozen=True)
@@ -153,45 +207,12 @@ class CoefficientLookup:
 
     def __init__(self, db: AeroDatabase):
         self.db = db
+        self.values, self.index = db.packed
 
     def incidence_coefficient(self, name: str, mach: float, incidence: float, mass: float = 0.0) -> Lookup:
         """Coefficient `name` at (Mach, signed incidence [rad], mass [kg])."""
-        axes, parity, _ = TABLES[name]
-        ax, table = self.db._t[name]
-        inc = ax[-1]
-        a = abs(incidence)
-        j0, j1 = _corner_columns(inc, a)
-        if axes[0] == "mass":                              # eq. 27 first
-            k, g, _ = _bracket(ax[0], mass)
-            i, f, clamped = _bracket(ax[1], mach)
-            lo, hi = table[k], table[k + 1]
-            r0 = [lo[i][j0] + g * (hi[i][j0] - lo[i][j0]), lo[i][j1] + g * (hi[i][j1] - lo[i][j1])]
-            r1 = [lo[i + 1][j0] + g * (hi[i + 1][j0] - lo[i + 1][j0]),
-                  lo[i + 1][j1] + g * (hi[i + 1][j1] - lo[i + 1][j1])]
-        else:
-            i, f, clamped = _bracket(ax[0], mach)
-            r0 = [table[i][j0], table[i][j1]]
-            r1 = [table[i + 1][j0], table[i + 1][j1]]
-        c0 = r0[0] + f * (r1[0] - r0[0])                    # eq. 25
-        c1 = r0[1] + f * (r1[1] - r0[1])
-        slope = (c1 - c0) / (inc[j1] - inc[j0])
-        v = c0 + slope * (a - inc[j0])                      # eq. 26 inside, eq. 28 beyond
-        sign = 1.0 if incidence >= 0.0 else -1.0
-        if parity == "odd":
-            return Lookup(sign * v, slope, clamped)
-        return Lookup(v, sign * slope, clamped)
+        return Lookup(*table_incidence(self.values, self.index, TABLE_IDS[name], mach, incidence, mass))
 
     def mach_coefficient(self, name: str, mach: float, mass: float = 0.0) -> Lookup:
         """Coefficient over Mach (and mass) only, such as the damping derivatives."""
-        axes, _, _ = TABLES[name]
-        ax, table = self.db._t[name]
-        if axes[0] == "mass":
-            k, g, _ = _bracket(ax[0], mass)
-            i, f, clamped = _bracket(ax[1], mach)
-            lo, hi = table[k], table[k + 1]
-            v0 = lo[i] + g * (hi[i] - lo[i])
-            v1 = lo[i + 1] + g * (hi[i + 1] - lo[i + 1])
-        else:
-            i, f, clamped = _bracket(ax[0], mach)
-            v0, v1 = table[i], table[i + 1]
-        return Lookup(v0 + f * (v1 - v0), 0.0, clamped)
+        return Lookup(*table_mach(self.values, self.index, TABLE_IDS[name], mach, mass))

@@ -22,6 +22,7 @@ from functools import cached_property
 import numpy as np
 
 from rocket_core.geometry import FinPlanform, Outline
+from rocket_core.jit import kernel
 
 from .database import AeroDatabase
 from .supersonic import body_normal_force_distribution, fin_supersonic_slope
@@ -47,6 +48,7 @@ def base_cd(m: float) -> float:
     return 0.12 + 0.13 * m * m if m < 1.0 else 0.25 / m
 
 
+@kernel
 def skin_friction(re: float, m: float, rel_rough: float) -> float:
     """Turbulent flat-plate C_f with roughness limit and compressibility (OpenRocket)."""
     if re < 1e4:

@@ -3,12 +3,16 @@ from __future__ import annotations
 
 import math
 
-from rocket_core import frames
-from rocket_core.loadmodel import AeroCoefficients, aero_loads, incidence
+from rocket_core.jit import kernel
+from rocket_core.loadmodel import AeroCoefficients, aero_loads, air_velocity_body, incidence
 from rocket_core.types import AeroOutput
 
-from .database import CoefficientLookup
+from .database import TABLE_IDS, CoefficientLookup, table_incidence, table_mach
 from .generator import Generator, skin_friction
+
+CA_OFF, CA_ON, CN, CY, CM, CN_YAW = (TABLE_IDS[k] for k in ("ca_off", "ca_on", "cn", "cy", "cm", "cn_yaw"))
+CMQ, CNR, CLP, CL_CANT, CA_FRICTION, CF_REF = (TABLE_IDS[k] for k in ("cmq", "cnr", "clp", "cl_cant", "ca_friction",
+                                                                      "cf_ref"))
 
 
 def build_database(cfg, mass_model):
@@ -39,36 +43,17 @@ class AeroModel:
         self.rel_rough = cfg.aero.surface_roughness_m / self.length
         self.reynolds = cfg.aero.reynolds_correction and all(k in self.db.tables for k in ("ca_friction", "cf_ref"))
 
+    def kernel_params(self) -> tuple:
+        """The database and reference numbers :func:`coefficient_set` takes before the flight condition."""
+        return (self.lookup.values, self.lookup.index, self.db.s_ref, self.db.d_ref, self.rel_rough, self.reynolds)
+
     def friction_increment(self, mach, reynolds):
         """C_A change from the tables' reference Reynolds number to the flight's (skin friction)."""
-        if not self.reynolds or reynolds <= 0.0:
-            return 0.0
-        lk = self.lookup
-        cf_ref = lk.mach_coefficient("cf_ref", mach).value
-        ca_f = lk.mach_coefficient("ca_friction", mach).value
-        return ca_f * (skin_friction(reynolds, mach, self.rel_rough) / cf_ref - 1.0)
+        v, i = self.lookup.values, self.lookup.index
+        return friction_increment(v, i, self.rel_rough, self.reynolds, mach, reynolds)
 
     def coefficients(self, mach, alpha, beta, mass, power_on, reynolds=0.0):
-        lk = self.lookup
-        ca_tab = "ca_on" if power_on else "ca_off"
-        ca_a = lk.incidence_coefficient(ca_tab, mach, alpha)
-        ca_b = lk.incidence_coefficient(ca_tab, mach, beta)
-        ca_0 = lk.incidence_coefficient(ca_tab, mach, 0.0)
-        cn = lk.incidence_coefficient("cn", mach, alpha)
-        cy = lk.incidence_coefficient("cy", mach, beta)
-        cm = lk.incidence_coefficient("cm", mach, alpha, mass)
-        cnw = lk.incidence_coefficient("cn_yaw", mach, beta, mass)
-        cmq = lk.mach_coefficient("cmq", mach, mass)
-        cnr = lk.mach_coefficient("cnr", mach, mass)
-        clp = lk.mach_coefficient("clp", mach)
-        clc = lk.mach_coefficient("cl_cant", mach)
-        return AeroCoefficients(
-            mach=mach, alpha=alpha, beta=beta, s_ref=self.db.s_ref, d_ref=self.db.d_ref,
-            ca=ca_a.value + ca_b.value - ca_0.value + self.friction_increment(mach, reynolds), cn=cn.value, cy=cy.value, cm=cm.value, cn_yaw=cnw.value,
-            cl_roll=clc.value, dca_dalpha=ca_a.slope, dca_dbeta=ca_b.slope, dcn_dalpha=cn.slope,
-            dcm_dalpha=cm.slope, dcy_dbeta=cy.slope, dcn_yaw_dbeta=cnw.slope, cmq=cmq.value, cnr=cnr.value,
-            clp=clp.value,
-            mach_clamped=any(x.mach_clamped for x in (ca_a, cn, cy, cm, cnw, cmq, cnr, clp, clc)))
+        return coefficient_set(*self.kernel_params(), mach, alpha, beta, mass, power_on, reynolds)
 
     def evaluate(self, v_air_body, omega_body, mass, thrust, env):
         """(force, moment, coefficients, airspeed, q) for an air-relative velocity in body FRD."""
@@ -81,12 +66,45 @@ class AeroModel:
 
     def step(self, state, env) -> AeroOutput:
         """Loads at the published state of step k."""
-        v_air_ned = tuple(a - b for a, b in zip(state.velocity_ned, env.wind_ned))
-        va = env.air_body(frames.rotate_t(frames.quat_to_dcm(state.q_body_to_ned), v_air_ned))
+        va = air_velocity_body(state.q_body_to_ned, state.velocity_ned, env)
         f, m, c, speed, q = self.evaluate(va, env.air_rates(state.omega_body), state.mass, state.thrust, env)
         if c.mach_clamped:
             self.clamped_steps += 1
         return AeroOutput(state.t, state.step, f, m, speed, q, c)
+
+
+@kernel
+def friction_increment(values, index, rel_rough, reynolds_on, mach, reynolds):
+    """C_A change from the tables' reference Reynolds number to the flight's (skin friction)."""
+    if not reynolds_on or reynolds <= 0.0:
+        return 0.0
+    cf_ref = table_mach(values, index, CF_REF, mach, 0.0)[0]
+    ca_f = table_mach(values, index, CA_FRICTION, mach, 0.0)[0]
+    return ca_f * (skin_friction(reynolds, mach, rel_rough) / cf_ref - 1.0)
+
+
+@kernel
+def coefficient_set(values, index, s_ref, d_ref, rel_rough, reynolds_on, mach, alpha, beta, mass, power_on,
+                    reynolds):
+    """The coefficient set (eqs 24-28) at (Mach, alpha, beta [rad], mass [kg]), power on or off,
+    with the skin friction at the flight's Reynolds number (0: the tables' reference)."""
+    ca_tab = CA_ON if power_on else CA_OFF
+    ca_a = table_incidence(values, index, ca_tab, mach, alpha, 0.0)
+    ca_b = table_incidence(values, index, ca_tab, mach, beta, 0.0)
+    ca_0 = table_incidence(values, index, ca_tab, mach, 0.0, 0.0)
+    cn = table_incidence(values, index, CN, mach, alpha, 0.0)
+    cy = table_incidence(values, index, CY, mach, beta, 0.0)
+    cm = table_incidence(values, index, CM, mach, alpha, mass)
+    cnw = table_incidence(values, index, CN_YAW, mach, beta, mass)
+    cmq = table_mach(values, index, CMQ, mach, mass)
+    cnr = table_mach(values, index, CNR, mach, mass)
+    clp = table_mach(values, index, CLP, mach, 0.0)
+    clc = table_mach(values, index, CL_CANT, mach, 0.0)
+    fr = friction_increment(values, index, rel_rough, reynolds_on, mach, reynolds)
+    clamped = (ca_a[2] or cn[2] or cy[2] or cm[2] or cnw[2] or cmq[2] or cnr[2] or clp[2] or clc[2])
+    return AeroCoefficients(mach, alpha, beta, s_ref, d_ref, ca_a[0] + ca_b[0] - ca_0[0] + fr, cn[0], cy[0], cm[0],
+                            cnw[0], clc[0], ca_a[1], ca_b[1], cn[1], cm[1], cy[1], cnw[1], cmq[0], cnr[0], clp[0],
+                            clamped)
 
 
 def static_margin_calibres(db, mach, mass):

@@ -51,7 +51,7 @@ def test_override_changes_exactly_that_coefficient(tmp_path, generated):
     base = AeroModel(cfg, mm, db)
     over = AeroModel(cfg, mm, apply_overrides(db, [override_file(tmp_path, "cmq", -500.0)]))
     rng = np.random.default_rng(5)
-    fields = [f for f in base.coefficients(1.0, 0.01, 0.0, 30.0, True).__dataclass_fields__]
+    fields = [f for f in base.coefficients(1.0, 0.01, 0.0, 30.0, True)._fields]
     for _ in range(200):
         args = (rng.uniform(0, 2.6), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(22, 33.5),
                 bool(rng.integers(2)))

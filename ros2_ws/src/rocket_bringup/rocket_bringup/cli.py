@@ -8,6 +8,8 @@
   rocket-twin aero     [--config FILE] [--out DIR] [--save-db FILE]      the aero database's figure set (PNG), or save it
   rocket-twin structure [--config FILE] [--out DIR] [--no-flights]      modes, SVD basis, model updating, nose deflection
   rocket-twin navigation [--config FILE] [--mcap FILE] [--out DIR]      EKF and dead reckoning against the truth
+  rocket-twin mc       [--config FILE] [--flights N] [--sampler mc|lhs|sobol] [--workers N] [--scheduler ADDR]
+                       [--until REL] [--seed S]                          Monte Carlo dispersion (Tables 3 and 6)
 """
 from __future__ import annotations
 
@@ -87,6 +89,55 @@ def _navigation(cfg, args, models) -> int:
     return 0
 
 
+def _positive_int(text):
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: accepted an integer >= 1") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"{v}: accepted an integer >= 1")
+    return v
+
+
+def _non_negative_int(text):
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: accepted an integer >= 0") from None
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"{v}: accepted an integer >= 0 (0: in this process, no Dask)")
+    return v
+
+
+def _fraction(text):
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: accepted a number in (0, 1), e.g. 0.001") from None
+    if not 0.0 < v < 1.0:
+        raise argparse.ArgumentTypeError(f"{v}: accepted a number in (0, 1), e.g. 0.001")
+    return v
+
+
+def _monte_carlo(cfg, args, models) -> int:
+    from .batch import engine
+    from .batch.params import BatchModel
+    from .batch.report import format_statistics, write_outputs
+    from rocket_core.config_base import ConfigError
+    try:
+        engine.register_model(cfg, BatchModel(cfg, models))
+    except ConfigError as exc:
+        print(str(exc), file=sys.stderr)
+        return 2
+    run = engine.run_monte_carlo(cfg, flights=args.flights, sampler=args.sampler, workers=args.workers,
+                                 scheduler=args.scheduler, seed=args.seed, until=args.until,
+                                 batch_size=args.batch_size, progress=not args.no_progress)
+    out = Path(args.runs_dir or cfg.recorder.output_dir) / (args.name or cfg.mission.name + "_mc")
+    stats = write_outputs(run, cfg, out)
+    print(format_statistics(stats, f"Monte Carlo ({run.n} flights) -> {out}"))
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="rocket-twin", description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -104,6 +155,21 @@ def main(argv=None) -> int:
             p.add_argument("--mode", choices=("lockstep", "monolithic"), default="lockstep")
             p.add_argument("--no-sensors", action="store_true",
                            help="skip the virtual sensors and navigation (same trajectory, about 5 x faster)")
+    p = sub.add_parser("mc", help="Monte Carlo dispersion over the batch runner")
+    p.add_argument("--config", type=Path, default=None, help="mission YAML (default: the Ad Astra II)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a config field")
+    p.add_argument("--flights", type=_positive_int, default=None, help="flights (default: dispersion.flights)")
+    p.add_argument("--sampler", choices=("mc", "lhs", "sobol"), default=None, help="default: dispersion.sampler")
+    p.add_argument("--workers", type=_non_negative_int, default=None,
+                   help="Dask LocalCluster workers (default: the cores); 0 = in this process")
+    p.add_argument("--scheduler", default=None, metavar="ADDR", help="an existing Dask scheduler, tcp://HOST:PORT")
+    p.add_argument("--seed", type=int, default=None, help="default: dispersion.seed, else mission.seed")
+    p.add_argument("--until", type=_fraction, default=None, metavar="REL",
+                   help="stop once the 95 %% half-widths of mean apogee and mean range are below REL x the mean")
+    p.add_argument("--batch-size", type=_positive_int, default=None, help="flights per task (default 64)")
+    p.add_argument("--name", default=None, help="run folder name (default: <mission.name>_mc)")
+    p.add_argument("--runs-dir", default=None)
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p = sub.add_parser("summary")
     p.add_argument("mcap", type=Path)
     p = sub.add_parser("aero")
@@ -170,6 +236,8 @@ def main(argv=None) -> int:
         return _aero(cfg, args, models)
     if args.cmd == "navigation":
         return _navigation(cfg, args, models)
+    if args.cmd == "mc":
+        return _monte_carlo(cfg, args, models)
     if args.cmd == "structure":
         from .structure_report import format_report, structure_report
         rep = structure_report(cfg, models.dynamics.mass, args.out, models, flights=not args.no_flights)

@@ -7,7 +7,6 @@ wrong field, the value found and what is accepted.
 """
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import List, Literal, Optional
 
@@ -15,6 +14,7 @@ import yaml
 from pydantic import Field, ValidationError, field_validator, model_validator
 
 from .config_base import ConfigError, _Strict  # noqa: F401  (ConfigError is part of this module's API)
+from .config_dispersion import DispersionCfg
 from .config_environment import EnvironmentCfg, GustCfg, Mil310Cfg, TurbulenceCfg, WindCfg  # noqa: F401
 from .config_sensors import SensorsCfg
 from .config_structure import StructureCfg
@@ -256,6 +256,7 @@ class MissionConfig(_Strict):
     recovery: RecoveryCfg = RecoveryCfg()
     sensors: SensorsCfg
     recorder: RecorderCfg = RecorderCfg()
+    dispersion: DispersionCfg = DispersionCfg()
     base_dir: str = Field(default=".", description="folder that relative file names are resolved against (set by the loader)")
 
     @model_validator(mode="after")
@@ -403,7 +404,3 @@ def read_yaml(path: Path, error=ConfigError, label: str = ""):
     except yaml.YAMLError as exc:
         raise error(f"{label}{path}: not valid YAML: {exc}") from None
 
-
-def deg(x: float) -> float:
-    """Degrees to radians."""
-    return x * math.pi / 180.0

@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass
 
 from .frames import WGS84_A, WGS84_F
+from .jit import kernel
 
 WGS84_GM = 3.986004418e14          # m^3/s^2
 WGS84_OMEGA = 7.292115e-5          # rad/s
@@ -32,16 +33,21 @@ class Wgs84Earth:
 
     def gravitation(self, r) -> tuple:
         """Gravitational acceleration (no centrifugal part) at ECEF position r [m] -> m/s^2."""
-        x, y, z = r
-        r2 = x * x + y * y + z * z
-        rn = math.sqrt(r2)
-        k = -WGS84_GM / (r2 * rn)
-        if self.spherical:
-            return (k * x, k * y, k * z)
-        c = 1.5 * WGS84_J2 * (WGS84_A * WGS84_A) / r2
-        zz = 5.0 * z * z / r2
-        f = 1.0 + c * (1.0 - zz)
-        return (k * x * f, k * y * f, k * z * (1.0 + c * (3.0 - zz)))
+        return gravitation(r[0], r[1], r[2], self.spherical)
+
+
+@kernel
+def gravitation(x: float, y: float, z: float, spherical: bool) -> tuple:
+    """Point-mass (spherical) or point-mass + J2 gravitation at ECEF (x, y, z) [m] -> m/s^2."""
+    r2 = x * x + y * y + z * z
+    rn = math.sqrt(r2)
+    k = -WGS84_GM / (r2 * rn)
+    if spherical:
+        return (k * x, k * y, k * z)
+    c = 1.5 * WGS84_J2 * (WGS84_A * WGS84_A) / r2
+    zz = 5.0 * z * z / r2
+    f = 1.0 + c * (1.0 - zz)
+    return (k * x * f, k * y * f, k * z * (1.0 + c * (3.0 - zz)))
 
 
 @dataclass(frozen=True)

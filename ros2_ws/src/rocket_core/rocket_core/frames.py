@@ -16,6 +16,8 @@ import math
 
 import numpy as np
 
+from .jit import kernel
+
 # WGS-84 defining constants (NIMA TR8350.2)
 WGS84_A = 6378137.0
 WGS84_F = 1.0 / 298.257223563
@@ -25,6 +27,7 @@ WGS84_EP2 = WGS84_E2 / (1.0 - WGS84_E2)
 
 
 # --------------------------------------------------------------------------- quaternions
+@kernel
 def quat_to_dcm(q):
     """Rotation matrix R(q) (3x3 nested tuples) with v_ref = R v_body; q = [w, x, y, z]."""
     w, x, y, z = q
@@ -35,9 +38,12 @@ def quat_to_dcm(q):
     )
 
 
+@kernel
 def dcm_to_quat(m) -> tuple:
     """Quaternion [w, x, y, z] (w >= 0) of a proper rotation matrix (Shepperd's method)."""
-    (m00, m01, m02), (m10, m11, m12), (m20, m21, m22) = ((float(v) for v in row) for row in m)
+    m00, m01, m02 = float(m[0][0]), float(m[0][1]), float(m[0][2])
+    m10, m11, m12 = float(m[1][0]), float(m[1][1]), float(m[1][2])
+    m20, m21, m22 = float(m[2][0]), float(m[2][1]), float(m[2][2])
     tr = m00 + m11 + m22
     if tr > 0:
         s = 2.0 * math.sqrt(1.0 + tr)
@@ -57,6 +63,7 @@ def dcm_to_quat(m) -> tuple:
     return (q[0] / n, q[1] / n, q[2] / n, q[3] / n)
 
 
+@kernel
 def quat_mul(a, b) -> tuple:
     """Hamilton product a * b of [w, x, y, z] quaternions."""
     aw, ax, ay, az = a
@@ -96,6 +103,7 @@ def quat_to_euler(q) -> tuple:
     return roll, pitch, yaw
 
 
+@kernel
 def rotate(m, v) -> tuple:
     """m @ v for a 3x3 nested tuple and a 3-vector."""
     return (
@@ -105,6 +113,7 @@ def rotate(m, v) -> tuple:
     )
 
 
+@kernel
 def rotate_t(m, v) -> tuple:
     """m.T @ v for a 3x3 nested tuple and a 3-vector."""
     return (
@@ -114,20 +123,13 @@ def rotate_t(m, v) -> tuple:
     )
 
 
-def matmul(a, b) -> tuple:
-    """Product of two 3x3 nested tuples."""
-    return tuple(tuple(sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)) for i in range(3))
-
-
+@kernel
 def transpose(a) -> tuple:
-    return tuple(tuple(a[j][i] for j in range(3)) for i in range(3))
-
-
-def cross(a, b) -> tuple:
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    return ((a[0][0], a[1][0], a[2][0]), (a[0][1], a[1][1], a[2][1]), (a[0][2], a[1][2], a[2][2]))
 
 
 # --------------------------------------------------------------------------- geodesy
+@kernel
 def geodetic_to_ecef(lat_rad: float, lon_rad: float, h_m: float) -> tuple:
     """WGS-84 geodetic (lat, lon [rad], ellipsoidal height [m]) to ECEF [m]."""
     sl, cl = math.sin(lat_rad), math.cos(lat_rad)
@@ -136,6 +138,7 @@ def geodetic_to_ecef(lat_rad: float, lon_rad: float, h_m: float) -> tuple:
             (n * (1.0 - WGS84_E2) + h_m) * sl)
 
 
+@kernel
 def ecef_to_geodetic(x: float, y: float, z: float) -> tuple:
     """ECEF [m] to WGS-84 geodetic (lat, lon [rad], h [m]).
 
@@ -162,6 +165,7 @@ def ecef_to_geodetic(x: float, y: float, z: float) -> tuple:
     return lat, lon, h
 
 
+@kernel
 def dcm_ned_to_ecef(lat_rad: float, lon_rad: float) -> tuple:
     """C_e_n: v_ecef = C_e_n @ v_ned at geodetic (lat, lon)."""
     sl, cl = math.sin(lat_rad), math.cos(lat_rad)

@@ -14,12 +14,16 @@ dC_m/dalpha < 0, dC_Y/dbeta < 0 and dC_n/dbeta > 0.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
+
+from .frames import quat_to_dcm, rotate_t
+from .jit import kernel
 
 
-@dataclass(frozen=True)
-class AeroCoefficients:
-    """Coefficient set at one flight condition; slopes per radian of signed incidence."""
+class AeroCoefficients(NamedTuple):
+    """Coefficient set at one flight condition; slopes per radian of signed incidence.
+
+    A named tuple (immutable) so that the compiled batch runner builds and reads the same type."""
 
     mach: float
     alpha: float
@@ -44,6 +48,23 @@ class AeroCoefficients:
     mach_clamped: bool = False
 
 
+@kernel
+def air_velocity(q_body_to_ned, velocity_ned, wind_ned, gust_body, turbulence_body) -> tuple:
+    """Air-relative velocity of the CG in body FRD: the Earth-relative velocity less the mean wind,
+    in body axes, less the gust and turbulence velocities (already in body axes)."""
+    c = quat_to_dcm(q_body_to_ned)
+    vb = rotate_t(c, (velocity_ned[0] - wind_ned[0], velocity_ned[1] - wind_ned[1], velocity_ned[2] - wind_ned[2]))
+    return (vb[0] - gust_body[0] - turbulence_body[0], vb[1] - gust_body[1] - turbulence_body[1],
+            vb[2] - gust_body[2] - turbulence_body[2])
+
+
+def air_velocity_body(q_body_to_ned, velocity_ned, env) -> tuple:
+    """:func:`air_velocity` with the wind, gust and turbulence of an EnvironmentSample (the one place
+    the aero, recovery and sensor models take the air-relative velocity from)."""
+    return air_velocity(q_body_to_ned, velocity_ned, env.wind_ned, env.gust_body, env.turbulence_body)
+
+
+@kernel
 def incidence(v_air_body) -> tuple:
     """(airspeed [m/s], alpha [rad], beta [rad]) of an air-relative velocity in body FRD."""
     u, v, w = v_air_body
@@ -53,6 +74,7 @@ def incidence(v_air_body) -> tuple:
     return speed, math.atan2(w, u), math.asin(max(-1.0, min(1.0, v / speed)))
 
 
+@kernel
 def aero_loads(c: AeroCoefficients, v_air_body, omega_body, rho: float) -> tuple:
     """Aerodynamic force and moment about the CG in body FRD.
 
@@ -88,8 +110,7 @@ def aero_loads(c: AeroCoefficients, v_air_body, omega_body, rho: float) -> tuple
     return (-qs * ca, qs * cy, -qs * cn), (qsd * cl, qsd * cm, qsd * cnw)
 
 
-@dataclass(frozen=True)
-class ParachuteLoad:
+class ParachuteLoad(NamedTuple):
     """Drag area of the open canopies at t_k and its rate; force along the relative wind."""
 
     t: float
@@ -98,6 +119,7 @@ class ParachuteLoad:
     drag_area_max: float
 
 
+@kernel
 def parachute_force(p: ParachuteLoad, t: float, v_air_body, rho: float) -> tuple:
     """Parachute drag in body FRD at time t, F = -1/2 rho |V| V C_D S(t) (eqs 29-30)."""
     cds = p.drag_area + p.drag_area_rate * (t - p.t)
@@ -112,3 +134,4 @@ def parachute_force(p: ParachuteLoad, t: float, v_air_body, rho: float) -> tuple
 
 
 NO_PARACHUTE = ParachuteLoad(0.0, 0.0, 0.0, 0.0)
+ZERO_COEFFICIENTS = AeroCoefficients(*((0.0,) * 20), False)

@@ -15,6 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from rocket_core.geometry import FinPlanform, Outline
+from rocket_core.interp import interp_hold
+from rocket_core.jit import kernel
 
 from .motor import ThrustCurve, load_motor
 
@@ -135,20 +137,32 @@ class MassModel:
         """Inner grain radius [m] for a propellant mass mp [kg] (hollow-cylinder model)."""
         return math.sqrt(max(self.grain_ro ** 2 - mp / self._rho_eff_area, 0.0))
 
+    def kernel_params(self) -> tuple:
+        """The fixed numbers of :func:`mass_properties` (after its time argument and the propellant curve)."""
+        return (self._m0, self._mx0, self._mxx0, self._ixx0, self._iyy0, self.motor_x, self.grain_ro,
+                self._rho_eff_area, self.grain_len)
+
     def at(self, t: float) -> MassProperties:
         """Mass properties at time t [s] after ignition (t < 0: before ignition)."""
-        mp = self.motor.propellant(max(t, 0.0))
-        m = self._m0 + mp
-        mx = self._mx0 + mp * self.motor_x
-        xc = mx / m
-        ri2 = self.grain_inner_radius(mp) ** 2
-        ro2 = self.grain_ro ** 2
-        ixx = self._ixx0 + 0.5 * mp * (ro2 + ri2)
-        # Iyy about the CG: sum(I_own) + sum(m x^2) - m xc^2
-        iyy = (self._iyy0 + mp * (3.0 * (ro2 + ri2) + self.grain_len ** 2) / 12.0
-               + self._mxx0 + mp * self.motor_x ** 2 - m * xc * xc)
-        return MassProperties(m, xc, ixx, iyy)
+        return MassProperties(*mass_properties(t, self.motor.propellant_time_s, self.motor.propellant_kg,
+                                               *self.kernel_params()))
 
     def breakdown(self):
         """The fixed parts, for reports and tests."""
         return self.fixed_parts
+
+
+@kernel
+def mass_properties(t, prop_time_s, prop_kg, m0, mx0, mxx0, ixx0, iyy0, motor_x, grain_ro, rho_eff_area, grain_len):
+    """(mass, x_cg, Ixx, Iyy) at time t [s]: the fixed parts' sums plus the propellant as a hollow
+    cylinder whose inner radius grows as its mass (the .rse column) falls."""
+    mp = interp_hold(prop_time_s, prop_kg, max(t, 0.0))
+    m = m0 + mp
+    mx = mx0 + mp * motor_x
+    xc = mx / m
+    ri2 = math.sqrt(max(grain_ro ** 2 - mp / rho_eff_area, 0.0)) ** 2
+    ro2 = grain_ro ** 2
+    ixx = ixx0 + 0.5 * mp * (ro2 + ri2)
+    # Iyy about the CG: sum(I_own) + sum(m x^2) - m xc^2
+    iyy = (iyy0 + mp * (3.0 * (ro2 + ri2) + grain_len ** 2) / 12.0 + mxx0 + mp * motor_x ** 2 - m * xc * xc)
+    return m, xc, ixx, iyy

@@ -17,7 +17,10 @@ from dataclasses import dataclass, replace
 
 from rocket_core import frames
 from rocket_core.earth import earth_from_config
-from rocket_core.loadmodel import aero_loads, parachute_force
+from rocket_core.frames import (dcm_ned_to_ecef, dcm_to_quat, ecef_to_geodetic, quat_mul, rotate, rotate_t,
+                                transpose)
+from rocket_core.jit import kernel
+from rocket_core.loadmodel import NO_PARACHUTE, ZERO_COEFFICIENTS, aero_loads, parachute_force
 from rocket_core.types import (PHASE_FLIGHT, PHASE_LANDED, PHASE_PAD, PHASE_RAIL, FlightEvent,
                                VehicleState)
 
@@ -44,25 +47,104 @@ class HeldCoefficients:
     """coefficient_hold: loads from held coefficients, evaluated at the stage kinematics."""
 
     def __init__(self, aero, rec, env, wind_ecef):
-        self.c = aero.coefficients if aero is not None else None
-        self.chute = rec.chute if rec is not None else None
+        self.has_aero = aero is not None
+        self.c = aero.coefficients if aero is not None else ZERO_COEFFICIENTS
+        self.chute = rec.chute if rec is not None else NO_PARACHUTE
         self.rho = env.density if env is not None else 0.0
-        self.env = env
+        zero = (0.0, 0.0, 0.0)
+        self.gust = (env.gust_body, env.turbulence_body, env.turbulence_rates) if env is not None else (zero,) * 3
         self.wind = wind_ecef
 
     def __call__(self, t, y, c_be, mp):
-        vax, vay, vaz = y[3] - self.wind[0], y[4] - self.wind[1], y[5] - self.wind[2]
-        va = frames.rotate_t(c_be, (vax, vay, vaz))
-        w = y[10:13]
-        if self.env is not None:          # gust and turbulence held in body axes over the step
-            va, w = self.env.air_body(va), self.env.air_rates(w)
-        fx = fy = fz = mx = my = mz = 0.0
-        if self.c is not None:
-            (fx, fy, fz), (mx, my, mz) = aero_loads(self.c, va, w, self.rho)
-        if self.chute is not None:
-            px, py, pz = parachute_force(self.chute, t, va, self.rho)
-            fx, fy, fz = fx + px, fy + py, fz + pz
-        return (fx, fy, fz), (mx, my, mz)
+        g, u, r = self.gust
+        return held_coefficient_loads(t, y, c_be, self.c, self.has_aero, self.chute, self.rho, self.wind, g, u, r)
+
+
+@kernel
+def held_coefficient_loads(t, y, c_be, c, has_aero, chute, rho, wind_ecef, gust_body, turbulence_body,
+                           turbulence_rates):
+    """Aero and parachute force and moment (body FRD, about the CG) at a stage's state y, from the coefficient
+    set, parachute drag area, density, mean wind (ECEF), gust and turbulence held over the exchange step."""
+    va = rotate_t(c_be, (y[3] - wind_ecef[0], y[4] - wind_ecef[1], y[5] - wind_ecef[2]))
+    va = (va[0] - gust_body[0] - turbulence_body[0], va[1] - gust_body[1] - turbulence_body[1],
+          va[2] - gust_body[2] - turbulence_body[2])
+    w = (y[10] - turbulence_rates[0], y[11] - turbulence_rates[1], y[12] - turbulence_rates[2])
+    fx = fy = fz = mx = my = mz = 0.0
+    if has_aero:
+        (fx, fy, fz), (mx, my, mz) = aero_loads(c, va, w, rho)
+    px, py, pz = parachute_force(chute, t, va, rho)
+    fx, fy, fz = fx + px, fy + py, fz + pz
+    return (fx, fy, fz), (mx, my, mz)
+
+
+@kernel
+def add_thrust(f, m, thrust, thrust_dir, x_cg, nozzle_x):
+    """Force and moment with the thrust added: along thrust_dir (body), acting at the nozzle exit."""
+    fx, fy, fz = f
+    mx, my, mz = m
+    if thrust > 0.0:
+        tx, ty, tz = thrust * thrust_dir[0], thrust * thrust_dir[1], thrust * thrust_dir[2]
+        lx = x_cg - nozzle_x      # nozzle position in body x (aft of CG: negative)
+        # moment of the thrust about the CG: r x F with r = (lx, 0, 0)
+        fx, fy, fz = fx + tx, fy + ty, fz + tz
+        my -= lx * tz
+        mz += lx * ty
+    return (fx, fy, fz), (mx, my, mz)
+
+
+@kernel
+def on_rail(y, rail_r0, rail_axis, rail_length) -> bool:
+    """True while the CG has travelled less than the rail length along the rail axis."""
+    s = ((y[0] - rail_r0[0]) * rail_axis[0] + (y[1] - rail_r0[1]) * rail_axis[1]
+         + (y[2] - rail_r0[2]) * rail_axis[2])
+    return s < rail_length
+
+
+@kernel
+def observe_kinematics(y) -> tuple:
+    """(lat, lon [rad], h [m], velocity NED, q body->NED with w >= 0, C_e_n) of a 13-state."""
+    lat, lon, h = ecef_to_geodetic(y[0], y[1], y[2])
+    c_en = dcm_ned_to_ecef(lat, lon)
+    v_ned = rotate_t(c_en, (y[3], y[4], y[5]))
+    q_bn = quat_mul(dcm_to_quat(transpose(c_en)), (y[6], y[7], y[8], y[9]))
+    if q_bn[0] < 0:
+        q_bn = (-q_bn[0], -q_bn[1], -q_bn[2], -q_bn[3])
+    return lat, lon, h, v_ned, q_bn, c_en
+
+
+@kernel
+def flight_events(flags, t_old, y_old, t, y, thrust, burn_time, rail_r0, rail_axis, rail_length, h_ground):
+    """The once-only flight events found at the end of a step from t_old to t (the one place of their logic).
+
+    flags = (ignited, rail exited, burnt out, apogee, landed) before the step. Returns (new flags,
+    (ignition, rail exit, burnout, apogee, touchdown) found in this step, (rail-exit speed [m/s],
+    apogee height above the site [m], touchdown time [s], touchdown fraction of the step)).
+    """
+    ignited, rail_exited, burnout, apogee, landed = flags
+    e_ign = e_rail = e_burn = e_apo = e_td = False
+    v_rail = h_apo = t_td = frac = 0.0
+    if not ignited and thrust > 0.0:
+        ignited = e_ign = True
+    if not rail_exited and not on_rail(y, rail_r0, rail_axis, rail_length):
+        rail_exited = e_rail = True
+        v_rail = math.sqrt(y[3] * y[3] + y[4] * y[4] + y[5] * y[5])
+    if not burnout and t >= burn_time:
+        burnout = e_burn = True
+    if rail_exited:
+        lat, lon, h = ecef_to_geodetic(y[0], y[1], y[2])
+        vd = rotate_t(dcm_ned_to_ecef(lat, lon), (y[3], y[4], y[5]))[2]
+        if not apogee and burnout and vd >= 0.0:
+            apogee = e_apo = True
+            h_apo = h - h_ground
+        if not landed and h - h_ground <= 0.0:
+            # touchdown between t_old and t: interpolate the crossing time
+            h_old = ecef_to_geodetic(y_old[0], y_old[1], y_old[2])[2]
+            a0, a1 = h_old - h_ground, h - h_ground
+            frac = a0 / (a0 - a1) if a0 != a1 else 1.0
+            t_td = t_old + frac * (t - t_old)
+            landed = e_td = True
+    return (ignited, rail_exited, burnout, apogee, landed), (e_ign, e_rail, e_burn, e_apo, e_td), \
+        (v_rail, h_apo, t_td, frac)
 
 
 class HeldLoads:
@@ -107,17 +189,23 @@ class DynamicsModel:
         self.lat0, self.lon0 = math.radians(la.latitude_deg), math.radians(la.longitude_deg)
         self.h_ground = la.altitude_m
         self.c_en0 = frames.dcm_ned_to_ecef(self.lat0, self.lon0)
-        el, az = math.radians(la.elevation_deg), math.radians(la.azimuth_deg)
-        # body attitude on the rail: x along the rail, wings level (3-2-1: yaw=az, pitch=el, roll=0)
-        self.q_rail_ned = frames.quat_from_euler(0.0, el, az)
+        self.rail, self.y0 = self.launch(la.elevation_deg, la.azimuth_deg)
+
+    def launch(self, elevation_deg: float, azimuth_deg: float) -> tuple:
+        """(Rail, 13-state at rest on it) for a rail at this elevation and azimuth [deg] at the site.
+
+        The body x axis lies along the rail, wings level (3-2-1: yaw = azimuth, pitch = elevation,
+        roll = 0); the aft end stands on the ground, so the CG starts (length - x_cg) up the rail."""
+        el, az = math.radians(elevation_deg), math.radians(azimuth_deg)
+        q_rail_ned = frames.quat_from_euler(0.0, el, az)
         axis_ned = (math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), -math.sin(el))
         axis = frames.rotate(self.c_en0, axis_ned)
-        mp0 = self.mass.at(0.0)
-        # the aft end stands on the ground: CG at (length - x_cg) along the rail
-        lift = v.length_m - mp0.x_cg
+        lift = self.cfg.vehicle.length_m - self.mass.at(0.0).x_cg
         site = frames.geodetic_to_ecef(self.lat0, self.lon0, self.h_ground)
         r0 = tuple(s + lift * a for s, a in zip(site, axis))
-        self.rail = Rail(r0, axis, la.rail_length_m)
+        q_be = frames.quat_mul(frames.dcm_to_quat(self.c_en0), q_rail_ned)
+        omega_b = frames.rotate_t(frames.quat_to_dcm(q_be), (0.0, 0.0, self.earth.omega))
+        return Rail(r0, axis, self.cfg.launch.rail_length_m), r0 + (0.0, 0.0, 0.0) + tuple(q_be) + tuple(omega_b)
 
     # ------------------------------------------------------------------ helpers
     def mass_at(self, t):
@@ -127,34 +215,20 @@ class DynamicsModel:
         return self.motor.thrust(t)
 
     def _applied(self, loads):
-        td, mp_nozzle = self.thrust_dir, self.nozzle_x
+        td, nozzle_x, thrust = self.thrust_dir, self.nozzle_x, self.motor.thrust
 
         def applied(t, y, c_be, mp):
-            (fx, fy, fz), (mx, my, mz) = loads(t, y, c_be, mp)
-            thr = self.motor.thrust(t)
-            if thr > 0.0:
-                tx, ty, tz = thr * td[0], thr * td[1], thr * td[2]
-                lx = mp.x_cg - mp_nozzle      # nozzle position in body x (aft of CG: negative)
-                # moment of the thrust about the CG: r x F with r = (lx, 0, 0)
-                fx, fy, fz = fx + tx, fy + ty, fz + tz
-                my -= lx * tz
-                mz += lx * ty
-            return (fx, fy, fz), (mx, my, mz)
+            f, m = loads(t, y, c_be, mp)
+            return add_thrust(f, m, thrust(t), td, mp.x_cg, nozzle_x)
         return applied
 
     def on_rail(self, y) -> bool:
-        r0, u = self.rail.r0, self.rail.axis
-        s = (y[0] - r0[0]) * u[0] + (y[1] - r0[1]) * u[1] + (y[2] - r0[2]) * u[2]
-        return s < self.rail.length
+        return on_rail(y, self.rail.r0, self.rail.axis, self.rail.length)
 
     # ------------------------------------------------------------------ state
     def initial_state(self) -> DynState:
         """At rest on the rail at t = 0 (ignition)."""
-        q_be = frames.quat_mul(frames.dcm_to_quat(self.c_en0), self.q_rail_ned)
-        c_be = frames.quat_to_dcm(q_be)
-        w = self.earth.omega
-        omega_b = frames.rotate_t(c_be, (0.0, 0.0, w))
-        y = tuple(self.rail.r0) + (0.0, 0.0, 0.0) + tuple(q_be) + tuple(omega_b)
+        y = self.y0
         _, sf = derivative(0.0, y, self.earth, self.mass_at, self._applied(lambda *a: ((0.0,) * 3, (0.0,) * 3)),
                            True, self.rail)
         return DynState(0.0, 0, y, sf)
@@ -206,32 +280,19 @@ class DynamicsModel:
         return self._events(s, ns)
 
     def _events(self, old: DynState, ns: DynState):
+        flags = (ns.ignited, ns.rail_exited, ns.burnout, ns.apogee, ns.landed)
+        r = self.rail
+        flags, found, (v_rail, h_apo, t_td, frac) = flight_events(
+            flags, old.t, old.y, ns.t, ns.y, self.motor.thrust(ns.t), self.motor.burn_time_s, r.r0, r.axis, r.length,
+            self.h_ground)
         events = []
-        if not ns.ignited and self.motor.thrust(ns.t) > 0.0:
-            events.append(FlightEvent("ignition", 0.0, 0, 0.0, "dynamics"))
-            ns = replace(ns, ignited=True)
-        if not ns.rail_exited and not self.on_rail(ns.y):
-            v = math.sqrt(sum(c * c for c in ns.y[3:6]))
-            events.append(FlightEvent("rail_exit", ns.t, ns.step, v, "dynamics"))
-            ns = replace(ns, rail_exited=True)
-        if not ns.burnout and ns.t >= self.motor.burn_time_s:
-            events.append(FlightEvent("burnout", self.motor.burn_time_s, ns.step, 0.0, "dynamics"))
-            ns = replace(ns, burnout=True)
-        if ns.rail_exited:
-            lat, lon, h = frames.ecef_to_geodetic(*ns.y[:3])
-            vd = frames.rotate_t(frames.dcm_ned_to_ecef(lat, lon), ns.y[3:6])[2]
-            if not ns.apogee and ns.burnout and vd >= 0.0:
-                events.append(FlightEvent("apogee", ns.t, ns.step, h - self.h_ground, "dynamics"))
-                ns = replace(ns, apogee=True)
-            if not ns.landed and h - self.h_ground <= 0.0:
-                # touchdown between t_k and t_k+1: interpolate the crossing time
-                _, _, h_old = frames.ecef_to_geodetic(*old.y[:3])
-                a0, a1 = h_old - self.h_ground, h - self.h_ground
-                frac = a0 / (a0 - a1) if a0 != a1 else 1.0
-                t_td = old.t + frac * (ns.t - old.t)
-                events.append(FlightEvent("touchdown", t_td, ns.step, frac, "dynamics"))
-                ns = replace(ns, landed=True)
-        return ns, events
+        for hit, ev in zip(found, (("ignition", 0.0, 0, 0.0), ("rail_exit", ns.t, ns.step, v_rail),
+                                   ("burnout", self.motor.burn_time_s, ns.step, 0.0),
+                                   ("apogee", ns.t, ns.step, h_apo), ("touchdown", t_td, ns.step, frac))):
+            if hit:
+                events.append(FlightEvent(*ev, "dynamics"))
+        ig, rx, bo, ap, ld = flags
+        return replace(ns, ignited=ig, rail_exited=rx, burnout=bo, apogee=ap, landed=ld), events
 
     def phase(self, s: DynState) -> int:
         if s.landed:
@@ -244,13 +305,7 @@ class DynamicsModel:
         """The published state at t_k, with derived geodetic and NED quantities."""
         y = s.y
         r, v, q, w = y[0:3], y[3:6], y[6:10], y[10:13]
-        lat, lon, h = frames.ecef_to_geodetic(*r)
-        c_en = frames.dcm_ned_to_ecef(lat, lon)
-        v_ned = frames.rotate_t(c_en, v)
-        q_ne = frames.dcm_to_quat(frames.transpose(c_en))
-        q_bn = frames.quat_mul(q_ne, q)
-        if q_bn[0] < 0:
-            q_bn = tuple(-c for c in q_bn)
+        lat, lon, h, v_ned, q_bn, c_en = observe_kinematics(y)
         g = self.earth.gravitation(r)
         om = self.earth.omega
         g_eff = (g[0] + om * om * r[0], g[1] + om * om * r[1], g[2])

@@ -6,10 +6,11 @@ burnt impulse fraction (the usual RASP assumption).
 """
 from __future__ import annotations
 
-import bisect
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
+
+from rocket_core.interp import interp_hold, interp_or_zero
 
 
 class MotorFileError(ValueError):
@@ -38,31 +39,16 @@ class ThrustCurve:
 
     def thrust(self, t: float) -> float:
         """Thrust [N] at time t [s] after ignition (0 before and after the curve)."""
-        return _interp(self.time_s, self.thrust_n, t)
+        return interp_or_zero(self.time_s, self.thrust_n, t)
 
     def propellant(self, t: float) -> float:
         """Propellant mass [kg] left at time t [s]."""
-        if t <= self.propellant_time_s[0]:
-            return self.propellant_kg[0]
-        if t >= self.propellant_time_s[-1]:
-            return self.propellant_kg[-1]
-        return _interp(self.propellant_time_s, self.propellant_kg, t)
+        return interp_hold(self.propellant_time_s, self.propellant_kg, t)
 
     def total_impulse(self) -> float:
         """Trapezoidal total impulse [N s]."""
         t, f = self.time_s, self.thrust_n
         return sum(0.5 * (f[i] + f[i + 1]) * (t[i + 1] - t[i]) for i in range(len(t) - 1))
-
-
-def _interp(xs, ys, x):
-    """Linear interpolation on increasing xs; 0 outside [xs[0], xs[-1]] (thrust off)."""
-    if x < xs[0] or x > xs[-1]:
-        return 0.0
-    i = bisect.bisect_right(xs, x) - 1
-    if i >= len(xs) - 1:
-        return ys[-1]
-    x0, x1 = xs[i], xs[i + 1]
-    return ys[i] + (ys[i + 1] - ys[i]) * (x - x0) / (x1 - x0)
 
 
 def read_eng(path: str | Path) -> tuple:

@@ -15,6 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rocket_core.jit import kernel
+
 R_STAR = 8314.32          # N m / (kmol K)
 M0 = 28.9644              # kg / kmol
 G0 = 9.80665              # m / s^2
@@ -71,6 +73,13 @@ def us76(z: float) -> AtmosphereState:
         a = math.sqrt(GAMMA * R_STAR / m * t)
         mu = SUTHERLAND_BETA * t ** 1.5 / (t + SUTHERLAND_S)   # Sutherland extrapolated: indicative only
         return AtmosphereState(t, p, rho, a, mu, h)
+    return AtmosphereState(*us76_layers(z))
+
+
+@kernel
+def us76_layers(z: float) -> tuple:
+    """(T, p, rho, a, mu, geopotential height) of the layer model at geometric altitude z <= 86 km."""
+    h = R0 * z / (R0 + z)
     if h >= _H[7]:
         t = _T[7]
         p = _P[7] * math.exp(-GMR * (h - _H[7]) / t)
@@ -87,7 +96,7 @@ def us76(z: float) -> AtmosphereState:
     rho = p / (R_AIR * t)
     a = math.sqrt(GAMMA * R_AIR * t)
     mu = SUTHERLAND_BETA * t ** 1.5 / (t + SUTHERLAND_S)
-    return AtmosphereState(t, p, rho, a, mu, h)
+    return t, p, rho, a, mu, h
 
 
 def us76_array(z) -> dict:

@@ -10,12 +10,14 @@ with R_earth = 6371010 m (``geopotential_to_geometric``); :meth:`at` takes geome
 """
 from __future__ import annotations
 
-import bisect
 import csv
 import math
 from pathlib import Path
 
-from .atmosphere import GAMMA, SUTHERLAND_BETA, SUTHERLAND_S, AtmosphereState, geopotential
+from rocket_core.interp import search
+from rocket_core.jit import kernel
+
+from .atmosphere import GAMMA, R0, SUTHERLAND_BETA, SUTHERLAND_S, AtmosphereState
 
 DATA = Path(__file__).resolve().parent / "data" / "mil_hdbk_310"
 R_SIMULINK = 287.05287
@@ -65,12 +67,19 @@ class MilHdbk310:
 
     def at(self, z: float) -> AtmosphereState:
         """Atmosphere at geometric altitude z [m] (held outside 0 to 80 km)."""
-        zz = min(max(z, self.z[0]), self.z[-1])
-        i = min(bisect.bisect_right(self.z, zz) - 1, len(self.z) - 2)
-        f = (zz - self.z[i]) / (self.z[i + 1] - self.z[i])
-        t = self.t[i] + f * (self.t[i + 1] - self.t[i])
-        rho = math.exp(self.log_rho[i] + f * (self.log_rho[i + 1] - self.log_rho[i]))
-        p = rho * R_SIMULINK * t
-        a = math.sqrt(GAMMA * R_SIMULINK * t)
-        mu = SUTHERLAND_BETA * t ** 1.5 / (t + SUTHERLAND_S)
-        return AtmosphereState(t, p, rho, a, mu, geopotential(z))
+        return AtmosphereState(*mil310_at(z, self.z, self.t, self.log_rho))
+
+
+@kernel
+def mil310_at(z, zs, ts, log_rhos) -> tuple:
+    """(T, p, rho, a, mu, geopotential height) of a MIL-HDBK-310 profile (z, T, ln rho) at z [m]."""
+    n = len(zs)
+    zz = min(max(z, zs[0]), zs[n - 1])
+    i = min(search(zs, zz), n - 2)
+    f = (zz - zs[i]) / (zs[i + 1] - zs[i])
+    t = ts[i] + f * (ts[i + 1] - ts[i])
+    rho = math.exp(log_rhos[i] + f * (log_rhos[i + 1] - log_rhos[i]))
+    p = rho * R_SIMULINK * t
+    a = math.sqrt(GAMMA * R_SIMULINK * t)
+    mu = SUTHERLAND_BETA * t ** 1.5 / (t + SUTHERLAND_S)
+    return t, p, rho, a, mu, R0 * z / (R0 + z)

@@ -12,8 +12,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-from rocket_core import frames
-from rocket_core.loadmodel import ParachuteLoad, parachute_force
+from rocket_core.jit import kernel
+from rocket_core.loadmodel import ParachuteLoad, air_velocity_body, parachute_force
 from rocket_core.types import PHASE_FLIGHT, FlightEvent, RecoveryOutput
 
 
@@ -35,21 +35,12 @@ class Canopy:
 
     def drag_area(self, t_open, v0, t):
         """(C_D S, d(C_D S)/dt) at time t for a canopy opened at t_open with airspeed v0."""
-        if t < t_open:
-            return 0.0, 0.0
-        tf = self.fill_index * self.diameter / max(v0, 1e-3)
-        x = (t - t_open) / tf
-        if x >= 1.0:
-            return self.cds0, 0.0
-        if self.beta == 0.0:
-            return self.cds0, 0.0
-        rate = self.cds0 * self.beta * x ** (self.beta - 1.0) / tf if (x > 0.0 or self.beta == 1.0) else 0.0
-        return self.cds0 * x ** self.beta, rate
+        return canopy_drag_area(self.cds0, self.fill_index, self.diameter, self.beta, t_open, v0, t)
 
-    def fill_fraction(self, t_open, v0, t):
-        if t < t_open:
-            return 0.0
-        return min((t - t_open) * max(v0, 1e-3) / (self.fill_index * self.diameter), 1.0)
+    def kernel_row(self) -> tuple:
+        """(present, C_D S, D0, beta, n, apogee trigger, altitude, delay) as :func:`recovery_update` reads it."""
+        return (1.0, self.cds0, self.diameter, self.beta, self.fill_index, 1.0 if self.trigger == "apogee" else 0.0,
+                self.altitude, self.delay)
 
 
 @dataclass(frozen=True)
@@ -71,41 +62,79 @@ class RecoveryModel:
     def initial_state(self) -> RecoveryState:
         return RecoveryState()
 
+    def kernel_rows(self) -> tuple:
+        """Both canopies' rows for :func:`recovery_update` (an absent canopy is all zeros)."""
+        return tuple(c.kernel_row() if c is not None else (0.0,) * 8 for c in self.canopies)
+
     def step(self, rs: RecoveryState, state, env):
         """(RecoveryState, RecoveryOutput, events) at the published state of step k."""
-        events = []
         t = state.t
-        descending = state.velocity_ned[2] >= 0.0
-        flying = state.phase == PHASE_FLIGHT
-        if flying and math.isnan(rs.apogee_t) and descending and state.thrust == 0.0:
-            rs = replace(rs, apogee_t=t)
-        v_air_ned = tuple(a - b for a, b in zip(state.velocity_ned, env.wind_ned))
-        va = env.air_body(frames.rotate_t(frames.quat_to_dcm(state.q_body_to_ned), v_air_ned))
+        va = air_velocity_body(state.q_body_to_ned, state.velocity_ned, env)
         airspeed = math.sqrt(sum(c * c for c in va))
-        trig, opn, v0 = list(rs.trigger_t), list(rs.open_t), list(rs.v0)
-        for i, c in enumerate(self.canopies):
-            if c is None or not math.isnan(opn[i]):
-                continue
-            if math.isnan(trig[i]):
-                if c.trigger == "apogee" and not math.isnan(rs.apogee_t):
-                    trig[i] = rs.apogee_t
-                elif (c.trigger == "altitude" and not math.isnan(rs.apogee_t) and descending
-                      and state.height_agl_m <= c.altitude):
-                    trig[i] = t
-            if not math.isnan(trig[i]) and t >= trig[i] + c.delay - 1e-9:
-                opn[i], v0[i] = t, airspeed
-                events.append(FlightEvent(f"{c.name}_deploy", t, state.step, airspeed, "recovery"))
-        rs = replace(rs, trigger_t=tuple(trig), open_t=tuple(opn), v0=tuple(v0))
-        cds = rate = cmax = 0.0
-        fills = [0.0, 0.0]
-        for i, c in enumerate(self.canopies):
-            if c is None or math.isnan(opn[i]):
-                continue
-            a, da = c.drag_area(opn[i], v0[i], t)
-            cds, rate, cmax = cds + a, rate + da, cmax + c.cds0
-            fills[i] = c.fill_fraction(opn[i], v0[i], t)
+        packed = (rs.apogee_t,) + rs.trigger_t + rs.open_t + rs.v0
+        new, (cds, rate, cmax, dep0, dep1, fill0, fill1) = recovery_update(
+            packed, self.kernel_rows(), t, state.velocity_ned[2] >= 0.0, state.phase == PHASE_FLIGHT,
+            state.thrust, state.height_agl_m, airspeed)
+        events = [FlightEvent(f"{c.name}_deploy", t, state.step, airspeed, "recovery")
+                  for c, dep in zip(self.canopies, (dep0, dep1)) if dep]
+        rs = RecoveryState(new[0], (new[1], new[2]), (new[3], new[4]), (new[5], new[6]))
         chute = ParachuteLoad(t, cds, rate, cmax)
         force = parachute_force(chute, t, va, env.density)
-        out = RecoveryOutput(t, state.step, force, chute, not math.isnan(opn[0]), not math.isnan(opn[1]),
-                             fills[0], fills[1])
+        out = RecoveryOutput(t, state.step, force, chute, not math.isnan(new[3]), not math.isnan(new[4]), fill0, fill1)
         return rs, out, events
+
+
+@kernel
+def canopy_drag_area(cds0, fill_index, diameter, beta, t_open, v0, t):
+    """(C_D S, d(C_D S)/dt) at time t of a canopy opened at t_open with airspeed v0 (eqs 29-31)."""
+    if t < t_open:
+        return 0.0, 0.0
+    tf = fill_index * diameter / max(v0, 1e-3)
+    x = (t - t_open) / tf
+    if x >= 1.0:
+        return cds0, 0.0
+    if beta == 0.0:
+        return cds0, 0.0
+    rate = cds0 * beta * x ** (beta - 1.0) / tf if (x > 0.0 or beta == 1.0) else 0.0
+    return cds0 * x ** beta, rate
+
+
+@kernel
+def canopy_trigger(row, trig, opn, v0, apogee_t, t, descending, height_agl, airspeed):
+    """(trigger time, open time, opening airspeed, deployed now) of one canopy at step time t."""
+    if row[0] == 0.0 or not math.isnan(opn):
+        return trig, opn, v0, False
+    if math.isnan(trig):
+        if row[5] == 1.0 and not math.isnan(apogee_t):
+            trig = apogee_t
+        elif row[5] == 0.0 and not math.isnan(apogee_t) and descending and height_agl <= row[6]:
+            trig = t
+    if not math.isnan(trig) and t >= trig + row[7] - 1e-9:
+        return trig, t, airspeed, True
+    return trig, opn, v0, False
+
+
+@kernel
+def recovery_update(rs, rows, t, descending, flying, thrust, height_agl, airspeed):
+    """One recovery step: apogee latch (first descending step in flight after burnout), both canopies'
+    triggers and deployment, and the open canopies' drag area.
+
+    rs = (apogee time, drogue and main trigger times, open times, opening airspeeds), NaN = not yet.
+    Returns (new rs, (C_D S, its rate, full C_D S, drogue deployed now, main deployed now, fills)).
+    """
+    apogee_t = rs[0]
+    if flying and math.isnan(apogee_t) and descending and thrust == 0.0:
+        apogee_t = t
+    tr0, op0, v00, dep0 = canopy_trigger(rows[0], rs[1], rs[3], rs[5], apogee_t, t, descending, height_agl, airspeed)
+    tr1, op1, v01, dep1 = canopy_trigger(rows[1], rs[2], rs[4], rs[6], apogee_t, t, descending, height_agl, airspeed)
+    cds = rate = cmax = 0.0
+    fill0 = fill1 = 0.0
+    if rows[0][0] != 0.0 and not math.isnan(op0):
+        a, da = canopy_drag_area(rows[0][1], rows[0][4], rows[0][2], rows[0][3], op0, v00, t)
+        cds, rate, cmax = cds + a, rate + da, cmax + rows[0][1]
+        fill0 = min((t - op0) * max(v00, 1e-3) / (rows[0][4] * rows[0][2]), 1.0) if t >= op0 else 0.0
+    if rows[1][0] != 0.0 and not math.isnan(op1):
+        a, da = canopy_drag_area(rows[1][1], rows[1][4], rows[1][2], rows[1][3], op1, v01, t)
+        cds, rate, cmax = cds + a, rate + da, cmax + rows[1][1]
+        fill1 = min((t - op1) * max(v01, 1e-3) / (rows[1][4] * rows[1][2]), 1.0) if t >= op1 else 0.0
+    return (apogee_t, tr0, tr1, op0, op1, v00, v01), (cds, rate, cmax, dep0, dep1, fill0, fill1)

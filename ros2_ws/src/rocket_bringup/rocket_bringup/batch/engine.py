@@ -1,0 +1,209 @@
+"""The Monte Carlo engine: batches of dispersed flights as Dask tasks.
+
+A ``LocalCluster`` (one single-threaded worker process per core) by default, or an
+existing cluster at ``scheduler``; ``workers = 0`` flies in this process without Dask.
+Batches of ``batch_size`` flights are the unit of work; each worker builds the mission's
+models once (cached per process) and keeps only one result row per flight. With
+``until`` set, batches are submitted a few at a time and the run stops once the 95 %
+confidence half-widths of the mean apogee and of the mean touchdown range, over the
+flights 0..n-1 done so far, are both below ``until`` times the mean.
+"""
+from __future__ import annotations
+
+import hashlib
+import logging
+import math
+import os
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import dispersion
+from .params import BatchModel, results_table, warm_up
+
+_MODELS: dict = {}
+MIN_FLIGHTS_FOR_RULE = 30       # the stopping rule is not judged on fewer flights
+
+
+def _key(cfg) -> str:
+    return hashlib.sha256(cfg.model_dump_json(exclude={"dispersion"}).encode()).hexdigest()
+
+
+def _model(cfg) -> BatchModel:
+    """This process's BatchModel of a mission (built once per worker)."""
+    key = _key(cfg)
+    if key not in _MODELS:
+        _MODELS.clear()
+        _MODELS[key] = BatchModel(cfg)
+    return _MODELS[key]
+
+
+def register_model(cfg, model: BatchModel):
+    """Use an already built BatchModel for this mission in this process."""
+    _MODELS.clear()
+    _MODELS[_key(cfg)] = model
+
+
+def fly_flights(cfg, named: dict, n: int) -> np.ndarray:
+    """Fly n flights with the given named draws (a task: runs on a worker)."""
+    m = _model(cfg)
+    return m.run(dispersion.kernel_draws(named, n, _flatten_nominal(m)))
+
+
+@dataclass
+class MonteCarloRun:
+    """The outcome of a run: the drawn inputs and results of flights 0..n-1, and how it went."""
+
+    inputs: dict
+    results: dict
+    final_state: np.ndarray
+    seed: int
+    sampler: str
+    wall_s: float
+    warm_up_s: float
+    stopped_by_rule: bool = False
+    workers: int = 0
+    meta: dict = field(default_factory=dict)
+
+    @property
+    def n(self) -> int:
+        return len(self.results["status"])
+
+
+def _flatten_nominal(m: BatchModel) -> dict:
+    return {k: float(v[0]) for k, v in m.nominal_draws(1).items()}
+
+
+def half_widths(apogee: np.ndarray, rng: np.ndarray) -> tuple:
+    """Relative 95 % confidence half-widths of the mean apogee and the mean range."""
+    out = []
+    for x in (apogee, rng):
+        x = x[np.isfinite(x)]
+        if len(x) < 3 or np.mean(x) == 0:
+            out.append(math.inf)
+            continue
+        out.append(1.96 * np.std(x, ddof=1) / math.sqrt(len(x)) / abs(np.mean(x)))
+    return tuple(out)
+
+
+def touchdown_range(results: dict, cfg) -> np.ndarray:
+    """Horizontal distance [m] of each touchdown from the launch site (local ENU on the WGS-84 ellipsoid)."""
+    import pymap3d
+    la = cfg.launch
+    e, n, _ = pymap3d.geodetic2enu(results["touchdown_latitude_deg"], results["touchdown_longitude_deg"],
+                                   la.altitude_m, la.latitude_deg, la.longitude_deg, la.altitude_m)
+    return np.hypot(e, n)
+
+
+def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None, workers: int | None = None,
+                    scheduler: str | None = None, seed: int | None = None, until: float | None = None,
+                    batch_size: int | None = None, progress: bool = True) -> MonteCarloRun:
+    """Fly a dispersed Monte Carlo run of a mission; see the module docstring."""
+    disp = cfg.dispersion
+    if sampler is not None:
+        disp = disp.model_copy(update={"sampler": sampler})
+    n_total = int(flights if flights is not None else disp.flights)
+    if n_total < 1:
+        raise ValueError(f"--flights {n_total}: accepted an integer >= 1")
+    bs = int(batch_size or disp.batch_size)
+    seed = int(seed if seed is not None else (disp.seed if disp.seed is not None else cfg.mission.seed))
+    cfg = cfg.model_copy(update={"dispersion": disp})
+    model = _model(cfg)
+    t_warm = warm_up(model)
+    nominal = _flatten_nominal(model)
+    t0 = time.perf_counter()
+    named_all = dispersion.draws(disp, seed, n_total)
+    starts = list(range(0, n_total, bs))
+
+    def named_of(s):
+        return {k: v[s:s + bs] for k, v in named_all.items()}
+
+    outs: dict = {}
+    stopped = False
+    bar = None
+    if progress:
+        from tqdm import tqdm
+        bar = tqdm(total=n_total, unit="flight", desc="Monte Carlo", smoothing=0.1)
+
+    def prefix_done() -> int:
+        n = 0
+        for s in starts:
+            if s not in outs:
+                break
+            n = s + len(outs[s])
+        return n
+
+    def rule_met() -> bool:
+        n = prefix_done()
+        if until is None or n < MIN_FLIGHTS_FOR_RULE:
+            return False
+        res = results_table(np.concatenate([outs[s] for s in starts if s < n]))
+        ok = res["status"] == 0
+        hw = half_widths(res["apogee_m"][ok], touchdown_range(res, cfg)[ok])
+        return max(hw) <= until
+
+    n_workers = 0
+    if workers == 0 and scheduler is None:
+        for s in starts:
+            outs[s] = fly_flights(cfg, named_of(s), min(bs, n_total - s))
+            if bar is not None:
+                bar.update(len(outs[s]))
+            if rule_met():
+                stopped = True
+                break
+    else:
+        from dask.distributed import Client, LocalCluster, as_completed
+        cluster = None
+        if scheduler is None:
+            n_workers = workers or os.cpu_count() or 1
+            cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                                   silence_logs=logging.ERROR,
+                                   env={"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"})
+            client = Client(cluster)
+        else:
+            client = Client(scheduler)
+            n_workers = len(client.scheduler_info().get("workers", {}))
+        try:
+            cfg_f = client.scatter(cfg, broadcast=True)
+            in_flight = max(2, 2 * max(n_workers, 1)) if until is not None else len(starts)
+            queue = list(starts)
+            futures = {}
+
+            def submit_next():
+                s = queue.pop(0)
+                f = client.submit(fly_flights, cfg_f, named_of(s), min(bs, n_total - s), pure=False)
+                futures[f] = s
+
+            for _ in range(min(in_flight, len(queue))):
+                submit_next()
+            ac = as_completed(list(futures))
+            for f in ac:
+                s = futures.pop(f)
+                outs[s] = f.result()
+                if bar is not None:
+                    bar.update(len(outs[s]))
+                if rule_met():
+                    stopped = True
+                    for g in list(futures):
+                        g.cancel()
+                    break
+                if queue:
+                    submit_next()
+                    ac.add(list(futures)[-1])
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    if bar is not None:
+        bar.close()
+    n = prefix_done()
+    out = np.concatenate([outs[s] for s in starts if s < n])
+    inputs = dispersion.kernel_draws({k: v[:n] for k, v in named_all.items()}, n, nominal)
+    inputs = {k: v for k, v in inputs.items() if k in named_all}
+    return MonteCarloRun(inputs=inputs, results=results_table(out), final_state=out[:, -13:], seed=seed,
+                         sampler=disp.sampler, wall_s=time.perf_counter() - t0, warm_up_s=t_warm,
+                         stopped_by_rule=stopped, workers=n_workers,
+                         meta={"flights_requested": n_total, "batch_size": bs,
+                               "variables": {k: disp.variables[k].model_dump(exclude_none=True)
+                                             for k in dispersion.dispersed_names(disp)}})

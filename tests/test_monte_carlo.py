@@ -1,0 +1,262 @@
+"""The batch runner and the Monte Carlo engine (issue 10): one physics, flight i independent of batch and
+worker, statistics against first- and second-order estimates, outputs read back by other readers."""
+import json
+import math
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+
+from rocket_bringup.batch import dispersion, engine
+from rocket_bringup.batch.flight import OK, RESULTS
+from rocket_bringup.batch.params import BatchModel, results_table
+from rocket_core.config import config_from_dict
+from rocket_core.config_base import ConfigError
+from rocket_core.config_dispersion import DispersionCfg, VariableCfg
+from rocket_core.config_tools import with_fields
+from rocket_core.results import summarize
+
+N64 = 64
+
+
+def _with(cfg, **sections):
+    data = cfg.model_dump()
+    for sec, fields in sections.items():
+        data[sec].update(fields)
+    return config_from_dict(data, base_dir=cfg.base_dir)
+
+
+@pytest.fixture(scope="module")
+def rigid_cfg(default_cfg):
+    """The default mission without the aeroelastic increments (the batch path does not fly them)."""
+    return with_fields(default_cfg, "structure", coupling="none")
+
+
+@pytest.fixture(scope="module")
+def apogee_cfg(default_cfg):
+    """Flights cut 3 s after the nominal apogee (39.1 s): enough for apogee statistics, 7 x cheaper."""
+    return _with(default_cfg, mission={"max_time_s": 42.0})
+
+
+def _apogees(cfg, variables, n, sampler="mc", seed=1):
+    c = _with(cfg, dispersion={"variables": variables, "sampler": sampler})
+    run = engine.run_monte_carlo(c, flights=n, workers=0, seed=seed, progress=False)
+    return run.results["apogee_m"]
+
+
+def _nominal_apogee(cfg, **draws):
+    m = BatchModel(cfg)
+    d = m.nominal_draws(1)
+    for k, v in draws.items():
+        d[k] = np.array([v])
+    return float(m.run(d)[0, RESULTS.index("apogee_m")])
+
+
+# ---------------------------------------------------------------------------------------- one physics
+def test_nominal_batch_flight_equals_the_in_process_runner(rigid_cfg, nominal_inprocess):
+    from rocket_bringup.inprocess import run_inprocess
+    ref = run_inprocess(rigid_cfg, sensors=False)
+    s = summarize(ref)
+    out = BatchModel(rigid_cfg).run(BatchModel(rigid_cfg).nominal_draws(1))
+    got = results_table(out)
+    assert got["status"][0] == OK
+    for key in ("apogee_m", "apogee_time_s", "max_speed_mps", "max_mach", "max_dynamic_pressure_pa",
+                "max_alpha_ascent_deg", "rail_exit_time_s", "rail_exit_speed_mps", "burnout_time_s",
+                "drogue_deploy_time_s", "main_deploy_time_s", "touchdown_time_s", "touchdown_latitude_deg",
+                "touchdown_longitude_deg", "steps"):
+        assert float(got[key][0]) == pytest.approx(float(getattr(s, key)), rel=1e-9), key
+    y_ref = np.array(ref.final_state, float)
+    y = out[0, -13:]
+    for sl in (slice(0, 3), slice(3, 6), slice(6, 10), slice(10, 13)):     # each block to 1e-9 of its size
+        assert np.max(np.abs(y[sl] - y_ref[sl])) <= 1e-9 * max(np.max(np.abs(y_ref[sl])), 1e-9)
+    # against today's default mission (one-way aeroelastic increments on): the difference is their effect
+    d = summarize(nominal_inprocess)
+    assert got["apogee_m"][0] == pytest.approx(d.apogee_m, abs=0.05)
+    assert got["touchdown_time_s"][0] == pytest.approx(d.touchdown_time_s, abs=0.02)
+    assert got["apogee_m"][0] == pytest.approx(8854.8, abs=0.1)
+
+
+@pytest.fixture(scope="module")
+def run64(rigid_cfg):
+    return engine.run_monte_carlo(rigid_cfg, flights=N64, workers=0, batch_size=N64, progress=False)
+
+
+def test_flight_i_is_the_same_alone_in_any_batch_and_on_any_number_of_workers(rigid_cfg, run64):
+    ref = run64
+    runs = {"batches of 7": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=0, batch_size=7, progress=False),
+            "batches of 1 (first 8)": None,
+            "1 Dask worker": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=1, batch_size=7, progress=False),
+            "2 Dask workers": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=2, batch_size=7,
+                                                     progress=False)}
+    for name, run in runs.items():
+        if run is None:
+            continue
+        assert run.n == N64, name
+        for k, v in ref.inputs.items():
+            assert np.array_equal(run.inputs[k], v), (name, k)
+        for k in RESULTS:
+            np.testing.assert_allclose(run.results[k], ref.results[k], rtol=1e-9, atol=0, err_msg=f"{name}: {k}")
+    m = BatchModel(rigid_cfg)
+    nominal = {k: float(v[0]) for k, v in m.nominal_draws(1).items()}
+    disp = rigid_cfg.dispersion
+    for i in (0, 13, 63):                                         # alone: a batch of one
+        named = dispersion.draws(disp, ref.seed, N64, flights=[i])
+        for k, v in named.items():
+            assert v[0] == ref.inputs[k][i], k
+        out = results_table(m.run(dispersion.kernel_draws(named, 1, nominal)))
+        for k in RESULTS:
+            assert out[k][0] == pytest.approx(ref.results[k][i], rel=1e-9, nan_ok=True), (i, k)
+    assert np.all(ref.results["status"] == OK)
+    assert len(set(ref.results["apogee_m"])) == N64               # the flights do differ
+
+
+def test_lhs_and_sobol_rows_do_not_depend_on_the_batch(rigid_cfg):
+    for sampler in ("lhs", "sobol"):
+        disp = rigid_cfg.dispersion.model_copy(update={"sampler": sampler})
+        whole = dispersion.uniforms(disp, 7, 32)
+        assert np.array_equal(dispersion.uniforms(disp, 7, 32, flights=[5, 30]), whole[[5, 30]])
+        # a Latin hypercube puts exactly one point in each of the 32 strata of every variable
+        if sampler == "lhs":
+            for c in range(whole.shape[1]):
+                assert sorted(np.floor(whole[:, c] * 32).astype(int)) == list(range(32))
+
+
+# ---------------------------------------------------------------------------------------- statistics
+def test_drag_only_apogee_spread_matches_the_first_order_estimate(apogee_cfg):
+    h = 0.01
+    slope = (_nominal_apogee(apogee_cfg, drag_factor=1 + h) - _nominal_apogee(apogee_cfg, drag_factor=1 - h)) / (2 * h)
+    sigma_est = abs(slope) * 0.004
+    a = _apogees(apogee_cfg, {"drag_factor": {"distribution": "normal", "mean": 1.0, "sigma": 0.004}}, 300)
+    print(f"\nd apogee / d drag factor = {slope:.1f} m; first-order sigma {sigma_est:.2f} m, Monte Carlo "
+          f"{np.std(a, ddof=1):.2f} m (300 flights)")
+    assert slope < 0                                               # more drag, lower apogee
+    assert np.std(a, ddof=1) == pytest.approx(sigma_est, rel=0.10)
+
+
+def test_table6_mean_apogee_is_nominal_plus_its_second_order_shift(apogee_cfg):
+    disp = DispersionCfg()                                         # Table 6
+    a0 = _nominal_apogee(apogee_cfg)
+    shift = 0.0
+    for name, var in disp.variables.items():
+        h = 2.0 * var.sigma
+        ap = _nominal_apogee(apogee_cfg, **{name: var.mean + h})
+        am = _nominal_apogee(apogee_cfg, **{name: var.mean - h})
+        shift += 0.5 * (ap - 2.0 * a0 + am) / (h * h) * var.sigma ** 2
+    a = _apogees(apogee_cfg, {k: v.model_dump(exclude_none=True) for k, v in disp.variables.items()}, 300)
+    se = np.std(a, ddof=1) / math.sqrt(len(a))
+    print(f"\nnominal {a0:.2f} m, second-order shift {shift:.2f} m, Monte Carlo mean {np.mean(a):.2f} m "
+          f"+- {se:.2f} (1 SE, 300 flights)")
+    assert abs(np.mean(a) - (a0 + shift)) < 3.0 * se
+
+
+def test_latin_hypercube_beats_plain_monte_carlo_on_the_mean_apogee(apogee_cfg):
+    variables = {k: v.model_dump(exclude_none=True) for k, v in DispersionCfg().variables.items()}
+    means = {s: [np.mean(_apogees(apogee_cfg, variables, 24, sampler=s, seed=seed)) for seed in range(8)]
+             for s in ("mc", "lhs")}
+    spread = {s: np.std(v, ddof=1) for s, v in means.items()}
+    print(f"\nstandard deviation of the 24-flight mean apogee over 8 seeds: {spread}")
+    # the same standard error with fewer flights: var(mean) ~ sigma^2 / n, so n_lhs / n_mc = (spread ratio)^2
+    assert spread["lhs"] < 0.7 * spread["mc"]
+
+
+# ---------------------------------------------------------------------------------------- outputs
+def test_outputs_are_written_and_read_back_by_other_readers(run64, rigid_cfg, tmp_path):
+    import matplotlib.image as mpimg
+    import pyarrow.csv as pacsv
+    import pyarrow.parquet as pq
+    from rocket_bringup.batch.report import write_outputs
+    stats = write_outputs(run64, rigid_cfg, tmp_path)
+    t = pq.read_table(tmp_path / "flights.parquet")
+    assert t.num_rows == N64
+    for col in ("input_drag_factor", "input_elevation_offset_deg", "apogee_m", "max_speed_mps", "max_mach",
+                "max_dynamic_pressure_pa", "max_alpha_ascent_deg", "rail_exit_time_s", "drogue_deploy_time_s",
+                "touchdown_latitude_deg", "touchdown_longitude_deg", "touchdown_east_m", "touchdown_north_m",
+                "status", "status_reason"):
+        assert col in t.column_names, col
+    np.testing.assert_array_equal(t.column("apogee_m").to_numpy(), run64.results["apogee_m"])
+    c = pacsv.read_csv(tmp_path / "flights.csv")
+    np.testing.assert_allclose(c.column("touchdown_range_m").to_numpy(), t.column("touchdown_range_m").to_numpy())
+    gj = json.loads((tmp_path / "touchdown.geojson").read_text())
+    assert gj["type"] == "FeatureCollection"
+    points = [f for f in gj["features"] if f["geometry"]["type"] == "Point"]
+    rings = [f for f in gj["features"] if f["geometry"]["type"] == "Polygon"]
+    assert len(points) == N64 and [f["properties"]["sigma"] for f in rings] == [1, 2, 3]
+    for f in rings:                                     # RFC 7946: closed linear rings of [lon, lat]
+        ring = f["geometry"]["coordinates"][0]
+        assert ring[0] == pytest.approx(ring[-1]) and len(ring) >= 4
+        assert all(-180 <= lon <= 180 and -90 <= lat <= 90 for lon, lat in ring)
+    kml = ET.parse(tmp_path / "touchdown.kml").getroot()
+    ns = {"k": "http://www.opengis.net/kml/2.2"}
+    assert len(kml.findall(".//k:Point", ns)) == N64 and len(kml.findall(".//k:Polygon", ns)) == 3
+    for name in ("touchdown.png", "apogee_range_histograms.png", "convergence.png"):
+        img = mpimg.imread(tmp_path / name)
+        assert img.ndim == 3 and img.shape[0] > 200 and img.std() > 0.01, name
+    assert stats["flights_ok"] == N64
+    s = (tmp_path / "summary.txt").read_text()
+    assert "Apogee above site" in s and "Touchdown 1-sigma ellipse" in s
+
+
+def test_one_sigma_ellipse_holds_39_percent_of_gaussian_points():
+    from rocket_bringup.batch.report import ellipse, inside
+    rng = np.random.default_rng(3)
+    cov = np.array([[900.0, 250.0], [250.0, 100.0]])
+    pts = rng.multivariate_normal([40.0, -10.0], cov, size=20000)
+    mu, c = pts.mean(axis=0), np.cov(pts.T)
+    for k, expected in ((1, 1 - math.exp(-0.5)), (2, 1 - math.exp(-2.0)), (3, 1 - math.exp(-4.5))):
+        assert inside(pts, mu, c, k).mean() == pytest.approx(expected, abs=0.01)
+    # the drawn ellipse is the Mahalanobis contour
+    ring = ellipse(mu, c, 1.0)
+    d = ring - mu
+    m2 = np.einsum("ij,jk,ik->i", d, np.linalg.inv(c), d)
+    np.testing.assert_allclose(m2, 1.0, rtol=1e-9)
+
+
+# ---------------------------------------------------------------------------------------- bad input
+@pytest.mark.parametrize("variables, says", [
+    ({"drag_factor": {"distribution": "normal", "mean": 1.0, "sigma": -0.1}}, ["sigma", "-0.1", "greater than"]),
+    ({"drag_coefficient": {"distribution": "normal", "mean": 1.0, "sigma": 0.1}},
+     ["drag_coefficient", "unknown variable", "drag_factor"]),
+    ({"drag_factor": {"distribution": "gaussian", "mean": 1.0, "sigma": 0.1}}, ["distribution", "gaussian", "normal"]),
+    ({"atmosphere": {"distribution": "choice", "values": ["tropical"]}}, ["tropical", "hot_day"]),
+    ({"turbulence_seed": {"distribution": "uniform", "low": 0, "high": 9}}, ["turbulence_seed", "not in the batch"]),
+])
+def test_bad_dispersion_is_refused_naming_field_value_and_accepted(default_cfg, variables, says):
+    data = default_cfg.model_dump()
+    data["dispersion"] = {"variables": variables}
+    with pytest.raises(ConfigError) as exc:
+        config_from_dict(data, base_dir=default_cfg.base_dir)
+    for word in says:
+        assert word in str(exc.value), (word, str(exc.value))
+
+
+def test_bad_sampler_and_zero_flights_are_refused_before_any_flight(default_cfg, tmp_path):
+    data = default_cfg.model_dump()
+    data["dispersion"] = {"sampler": "halton"}
+    with pytest.raises(ConfigError) as exc:
+        config_from_dict(data, base_dir=default_cfg.base_dir)
+    assert "dispersion.sampler" in str(exc.value) and "halton" in str(exc.value) and "'lhs'" in str(exc.value)
+    for args, says in ((["--flights", "0"], "--flights: 0: accepted an integer >= 1"),
+                       (["--sampler", "halton"], "invalid choice: 'halton'")):
+        p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "mc", "--runs-dir", str(tmp_path)] + args,
+                           capture_output=True, text=True, timeout=120)
+        assert p.returncode == 2 and says in p.stderr, p.stderr
+        assert "Traceback" not in p.stderr
+    assert not any(tmp_path.iterdir())                           # nothing flown, nothing written
+
+
+def test_a_mission_the_batch_path_cannot_fly_is_refused_by_name(default_cfg):
+    from rocket_bringup.batch.params import BatchUnsupported
+    cfg = _with(default_cfg, environment={"turbulence": {"enabled": True}})
+    with pytest.raises(BatchUnsupported, match="environment.turbulence.enabled"):
+        BatchModel(cfg)
+
+
+def test_variable_defaults_are_table_6():
+    v = DispersionCfg().variables
+    assert {k: (x.mean, x.sigma) for k, x in v.items()} == {
+        "drag_factor": (1.0, 0.004), "normal_force_factor": (1.0, 0.0315), "cg_factor": (1.0, 0.00612),
+        "parachute_cd_factor": (1.0, 0.1), "thrust_factor": (1.0, 0.0011), "elevation_offset_deg": (0.0, 1.0),
+        "azimuth_offset_deg": (0.0, 1.0)}
+    assert all(isinstance(x, VariableCfg) and x.distribution == "normal" for x in v.values())
