@@ -1,7 +1,6 @@
 """The node graph end to end: real rclpy processes over Fast DDS on isolated ROS domains,
 the MCAP read back with rosbags, equality with the in-process runner, determinism, and
 what happens when a node dies or the user presses Ctrl-C."""
-import math
 import os
 import signal
 import subprocess
@@ -20,7 +19,7 @@ from rocket_bringup.launcher import run_graph
 from rocket_core.config import load_config
 from rocket_core.config_tools import derived_config
 from rocket_core.results import summarize
-from rocket_core.schedule import PARTICIPANTS, TOPICS
+from rocket_core.schedule import ACK_EVERY, PARTICIPANTS, TOPICS
 
 pytestmark = pytest.mark.graph
 KILL_LIMIT_S = 10.0
@@ -59,7 +58,6 @@ def test_graph_flies_to_touchdown_and_loses_no_message(nominal):
                         ("/mag/field", 50.0), ("/nav/odom", 50.0), ("/nav/dead_reckoning", 50.0)):
         assert abs(len(msgs[topic]) - rate * duration) <= 1.0, (topic, len(msgs[topic]), rate * duration)
     assert len(msgs["/gnss/fix"]) == (steps - 1 - 5) // 10 + 1      # 50 ms latency: the last epoch may wait
-    from rocket_core.schedule import ACK_EVERY
     for ack in ("/lockstep/sensor_ack", "/lockstep/recorder_ack"):
         assert len(msgs[ack]) == (steps - 1) // ACK_EVERY + 1
     assert len(msgs["/rocket/events"]) == 7
@@ -230,7 +228,9 @@ def test_sigint_ends_the_run_cleanly_with_a_complete_mcap(tmp_path):
     assert "interrupted (SIGINT)" in err and "Traceback" not in err
     msgs = assert_mcap_reads(run_dir / "sigint.mcap")
     assert "partial" in out
-    assert math.isfinite(len(msgs["/imu/data"]))
+    # the partial record is consistent: four IMU samples per recorded state, give or take the sensor's lag
+    n_state = len(msgs["/rocket/state"])
+    assert n_state > 0 and 0 < len(msgs["/imu/data"]) <= 4 * (n_state + 2 * ACK_EVERY)
 
 
 def test_navigation_evaluates_from_the_recorded_run(nominal, tmp_path, default_cfg):

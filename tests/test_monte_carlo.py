@@ -220,7 +220,8 @@ def test_one_sigma_ellipse_holds_39_percent_of_gaussian_points():
      ["drag_coefficient", "unknown variable", "drag_factor"]),
     ({"drag_factor": {"distribution": "gaussian", "mean": 1.0, "sigma": 0.1}}, ["distribution", "gaussian", "normal"]),
     ({"atmosphere": {"distribution": "choice", "values": ["tropical"]}}, ["tropical", "hot_day"]),
-    ({"turbulence_seed": {"distribution": "uniform", "low": 0, "high": 9}}, ["turbulence_seed", "not in the batch"]),
+    ({"turbulence_seed": {"distribution": "uniform", "low": 0, "high": 9}},
+     ["turbulence_seed", "its own turbulence seed"]),
 ])
 def test_bad_dispersion_is_refused_naming_field_value_and_accepted(default_cfg, variables, says):
     data = default_cfg.model_dump()
@@ -248,9 +249,33 @@ def test_bad_sampler_and_zero_flights_are_refused_before_any_flight(default_cfg,
 
 def test_a_mission_the_batch_path_cannot_fly_is_refused_by_name(default_cfg):
     from rocket_bringup.batch.params import BatchUnsupported
-    cfg = _with(default_cfg, environment={"turbulence": {"enabled": True}})
-    with pytest.raises(BatchUnsupported, match="environment.turbulence.enabled"):
+    cfg = _with(default_cfg, mission={"co_simulation": "load_hold"})
+    with pytest.raises(BatchUnsupported, match="mission.co_simulation = 'load_hold'"):
         BatchModel(cfg)
+
+
+def test_turbulence_gust_and_wind_fly_the_same_through_the_batch_path(rigid_cfg):
+    """Moderate turbulence, the 1-cosine gust and a power-law wind over the ascent: the batch kernel draws
+    the same turbulence stream (numba's Generator reproduces numpy's) and agrees with the in-process runner;
+    a turbulent flight amplifies the last-bit differences of the compiled maths (measured 4e-10)."""
+    from rocket_bringup.inprocess import run_inprocess
+    cfg = _with(rigid_cfg, mission={"max_time_s": 45.0},
+                environment={"turbulence": {"enabled": True}, "gust": {"enabled": True},
+                             "wind": {"model": "power_law", "speed_mps": 6.0, "from_direction_deg": 250.0}})
+    s = summarize(run_inprocess(cfg, sensors=False))
+    m = BatchModel(cfg)
+    got = results_table(m.run(m.nominal_draws(1)))
+    for key in ("apogee_m", "max_speed_mps", "max_mach", "max_alpha_ascent_deg", "max_beta_ascent_deg",
+                "rail_exit_time_s", "drogue_deploy_time_s"):
+        assert float(got[key][0]) == pytest.approx(float(getattr(s, key)), rel=1e-8), key
+    assert s.max_beta_ascent_deg > 1.0                            # the turbulence and the wind did act
+    run = engine.run_monte_carlo(cfg, flights=6, workers=0, batch_size=4, progress=False)
+    seeds = run.inputs["turbulence_seed"]
+    assert len(set(seeds)) == 6 and len(set(run.results["max_beta_ascent_deg"])) == 6
+    alone = m.run(dispersion.kernel_draws(dispersion.draws(cfg.dispersion, run.seed, 6, flights=[4]), 1,
+                                          {k: float(v[0]) for k, v in m.nominal_draws(1).items()}),
+                  turbulence_seeds=seeds[4:5])
+    assert results_table(alone)["apogee_m"][0] == run.results["apogee_m"][4]
 
 
 def test_variable_defaults_are_table_6():

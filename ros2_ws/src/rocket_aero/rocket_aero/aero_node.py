@@ -3,8 +3,6 @@ from __future__ import annotations
 
 import sys
 
-from rocket_msgs.msg import AeroelasticState, AeroLoads, Environment, RocketState
-
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import Participant, spin_node
 from rocket_dynamics.mass import MassModel
@@ -15,8 +13,7 @@ from .model import AeroModel
 
 class AeroNode(Participant):
     def __init__(self):
-        super().__init__("aero", {"state": RocketState, "environment": Environment},
-                         {"aero_loads": AeroLoads, "aeroelastic": AeroelasticState})
+        super().__init__("aero")
         mass = MassModel.from_config(self.cfg)
         self.model = AeroModel(self.cfg, mass)
         self.elastic = AeroelasticModel(self.cfg, mass)

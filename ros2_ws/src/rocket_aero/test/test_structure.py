@@ -137,7 +137,6 @@ def test_rigid_rotation_is_an_incidence_change(vehicle):
     """Rotating the whole body by delta changes the loads exactly as the database's incidence slopes."""
     from rocket_aero.aeroelastic import AeroelasticModel
     from rocket_aero.model import AeroModel
-    from rocket_core.loadmodel import AeroCoefficients
     from rocket_core.types import AeroOutput
     cfg, mm, _ = vehicle
     ae = AeroelasticModel(cfg, mm)
@@ -150,12 +149,16 @@ def test_rigid_rotation_is_an_incidence_change(vehicle):
     class S:
         t, step, x_cg, thrust_force_body = 2.0, 200, mm.at(2.0).x_cg, (0.0, 0.0, 0.0)
     aero = AeroOutput(2.0, 200, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), 500.0, 1e5, c)
-    _, out = ae.step(S, aero)
+    fed, out = ae.step(S, aero)
     assert out.delta_cn == pytest.approx(c.dcn_dalpha * delta, rel=1e-9)
     assert out.delta_cm == pytest.approx(c.dcm_dalpha * delta, rel=1e-9)
     assert out.delta_cy == pytest.approx(c.dcy_dbeta * 2 * delta, rel=1e-9)
     assert out.delta_cn_yaw == pytest.approx(c.dcn_yaw_dbeta * 2 * delta, rel=1e-9)
-    assert isinstance(c, AeroCoefficients)
+    # one-way coupling (the default): the increments are fed into the loads dynamics receives
+    assert cfg.structure.coupling == "one_way"
+    assert fed.coefficients.cn == pytest.approx(c.cn + out.delta_cn, rel=1e-12)
+    assert fed.force_body[2] == pytest.approx(-1e5 * c.s_ref * out.delta_cn, rel=1e-9)
+    assert fed.moment_body[1] == pytest.approx(1e5 * c.s_ref * c.d_ref * out.delta_cm, rel=1e-9)
 
 
 def test_model_updating_recovers_a_known_joint_stiffness(vehicle):

@@ -11,15 +11,9 @@ from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
+from rocket_core.schedule import node_list
 
-NODES = (
-    ("rocket_dynamics", "dynamics_node", "dynamics"),
-    ("rocket_env", "environment_node", "environment"),
-    ("rocket_aero", "aero_node", "aero"),
-    ("rocket_recovery", "recovery_node", "recovery"),
-    ("rocket_virtual_sensor", "sensor_node", "virtual_sensor"),
-    ("rocket_bringup", "recorder_node", "recorder"),
-)
+NODES = node_list()            # (package, executable, node name) of every participant of the schedule
 
 
 def generate_launch_description():

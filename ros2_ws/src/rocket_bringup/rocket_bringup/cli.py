@@ -144,10 +144,10 @@ def main(argv=None) -> int:
     for name in ("run", "fly", "validate"):
         p = sub.add_parser(name)
         p.add_argument("--config", type=Path, default=None, help="mission YAML (default: the Ad Astra II)")
+        p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                       help="override a config field, e.g. --set environment.turbulence.enabled=true")
         if name in ("run", "fly"):
             p.add_argument("--name", default=None, help="run name (default: mission.name)")
-            p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                           help="override a config field, e.g. --set environment.turbulence.enabled=true")
             p.add_argument("--runs-dir", default=None, help="parent folder of runs/<name>/ (default: recorder.output_dir)")
         if name == "run":
             p.add_argument("--domain-id", type=int, default=None)

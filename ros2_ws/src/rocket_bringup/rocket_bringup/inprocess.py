@@ -11,12 +11,14 @@ from dataclasses import replace
 from rocket_aero.aeroelastic import AeroelasticModel
 from rocket_aero.model import AeroModel
 from rocket_core import frames
-from rocket_core.loadmodel import parachute_force
+from rocket_core.loadmodel import air_velocity_dcm, parachute_force
 from rocket_core.results import RowRecorder
+from rocket_core.schedule import SENSOR_TOPICS, STAGES
 from rocket_dynamics.model import DynamicsModel
 from rocket_env.model import EnvironmentModel
 from rocket_recovery.parachute import RecoveryModel
-from rocket_virtual_sensor.model import SensorModel, build_navigation
+from rocket_virtual_sensor.model import SensorModel
+from rocket_virtual_sensor.navigation import build_navigation
 
 
 class Models:
@@ -56,15 +58,101 @@ class Monolithic:
         env = replace(self.m.environment.sample(t, 0, h, h - self.h0), gust_body=k.gust_body,
                       turbulence_body=k.turbulence_body, turbulence_rates=k.turbulence_rates)
         wind = frames.rotate(frames.dcm_ned_to_ecef(lat, lon), env.wind_ned)
-        va = env.air_body(frames.rotate_t(c_be, (y[3] - wind[0], y[4] - wind[1], y[5] - wind[2])))
+        va = air_velocity_dcm(c_be, (y[3], y[4], y[5]), wind, env.gust_body, env.turbulence_body)
         f, m, _, _, _ = self.m.aero.evaluate(va, env.air_rates(y[10:13]), mp.mass, self.m.dynamics.thrust(t), env)
         p = parachute_force(self.chute, t, va, env.density)
         df, dm = self.df, self.dm
         return (f[0] + p[0] + df[0], f[1] + p[1] + df[1], f[2] + p[2] + df[2]), (m[0] + dm[0], m[1] + dm[1], m[2] + dm[2])
 
 
+STAGE_METHODS = {"sensors": "sensors_"}     # stage name -> _Flight method, where they differ
+SENSOR_FIELDS = {"gnss_vel": "gnss", "ground_truth": "truth"}   # topic -> SensorOutputs field, where they differ
+
+
+class StageIO:
+    """The topics of one exchange step as the in-process runner passes them (model objects, no messages).
+
+    ``view(stage)`` is what one stage sees: it may read only its inputs and write only its outputs of
+    the stage table (rocket_core.schedule.STAGES), so the runner cannot drift from the graph's wiring.
+    Events accumulate (recovery's of this step after dynamics' of the last advance)."""
+
+    def __init__(self, carried_events=()):
+        self.values = {"events": list(carried_events)}
+
+    def view(self, stage):
+        return _StageView(self.values, stage)
+
+
+class _StageView:
+    def __init__(self, values, stage):
+        self.values, self.stage = values, stage
+
+    def __getitem__(self, key):
+        if key not in self.stage.inputs:
+            raise KeyError(f"stage {self.stage.name!r} reads {key!r}, which is not among its inputs {self.stage.inputs}")
+        return self.values.get(key)
+
+    def __setitem__(self, key, value):
+        if key not in self.stage.outputs:
+            raise KeyError(f"stage {self.stage.name!r} writes {key!r}, which is not among its outputs "
+                           f"{self.stage.outputs}")
+        if key == "events":
+            self.values["events"].extend(value)
+        else:
+            self.values[key] = value
+
+
+class _Flight:
+    """The state one in-process flight carries between steps, and one function per stage of the table."""
+
+    def __init__(self, cfg, m, mode, on_step, sensors):
+        self.cfg, self.m, self.mode, self.on_step, self.sensors = cfg, m, mode, on_step, sensors
+        self.s = m.dynamics.initial_state()
+        self.rs = m.recovery.initial_state()
+        self.rows = RowRecorder()
+        self.sens = None
+        self.elastic = None
+
+    def observe(self, io):
+        vs = self.m.dynamics.observe(self.s)
+        io["state"], io["clock"] = vs, vs.t
+
+    def environment(self, io):
+        io["environment"] = self.m.environment.step(io["state"])
+
+    def aero(self, io):
+        vs = io["state"]
+        aero, self.elastic = self.m.aeroelastic.step(vs, self.m.aero.step(vs, io["environment"]))
+        io["aero_loads"], io["aeroelastic"] = aero, self.elastic
+
+    def recovery(self, io):
+        self.rs, io["recovery_loads"], io["events"] = self.m.recovery.step(self.rs, io["state"], io["environment"])
+
+    def sensors_(self, io):
+        self.sens = self.m.sensor.step(io["state"], io["environment"]) if self.sensors else None
+        out = self.sens
+        for key in SENSOR_TOPICS:            # the sample each topic's message is made from (None: not this step)
+            io[key] = getattr(out, SENSOR_FIELDS.get(key, key)) if out is not None else None
+        io["sensor_ack"] = io["state"].step
+
+    def record(self, io):
+        vs, aero, events = io["state"], io["aero_loads"], io["events"]
+        self.rows.add(vs, aero)
+        self.rows.events.extend(events)
+        if self.on_step is not None:
+            self.on_step(self.s.step, vs, io["environment"], aero, io["recovery_loads"], self.sens, list(events),
+                         io["aeroelastic"])
+        io["recorder_ack"] = vs.step
+
+    def advance(self, io):
+        env, rec = io["environment"], io["recovery_loads"]
+        loads = Monolithic(self.m, rec.chute, env, self.elastic) if self.mode == "monolithic" else None
+        self.s, pending = self.m.dynamics.advance(self.s, io["aero_loads"], rec, env, loads=loads)
+        io["events"] = pending
+
+
 def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | None = None, sensors: bool = True):
-    """Fly a mission in one process.
+    """Fly a mission in one process: the stage table (rocket_core.schedule.STAGES) executed in order.
 
     Parameters
     ----------
@@ -81,25 +169,16 @@ def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | No
     FlightResult
     """
     m = models or Models(cfg)
-    dyn = m.dynamics
-    s = dyn.initial_state()
-    rs = m.recovery.initial_state()
-    rec_rows = RowRecorder()
-    pending = []
+    f = _Flight(cfg, m, mode, on_step, sensors)
+    steps = {s.name: getattr(f, STAGE_METHODS.get(s.name, s.name)) for s in STAGES}
+    carried = []
     while True:
-        vs = dyn.observe(s)                          # 1
-        env = m.environment.step(vs)                 # 2
-        aero, elastic = m.aeroelastic.step(vs, m.aero.step(vs, env))   # 3
-        rs, rec, ev_r = m.recovery.step(rs, vs, env)  # 4
-        sens = m.sensor.step(vs, env) if sensors else None   # 5
-        events = pending + ev_r
-        rec_rows.add(vs, aero)
-        rec_rows.events.extend(events)
-        if on_step is not None:
-            on_step(s.step, vs, env, aero, rec, sens, events, elastic)
-        if dyn.finished(s):
-            break
-        loads = Monolithic(m, rec.chute, env, elastic) if mode == "monolithic" else None
-        s, pending = dyn.advance(s, aero, rec, env, loads=loads)   # 7
-    return rec_rows.result(final_state=s.y, seed=cfg.mission.seed, config_name=cfg.mission.name,
-                           imu_saturated_samples=m.sensor.accel.saturated if sensors else -1)
+        io = StageIO(carried)
+        for stage in STAGES:
+            if stage.name == "advance":
+                if m.dynamics.finished(f.s):        # the step at touchdown (or max time) is the last
+                    return f.rows.result(final_state=f.s.y, seed=cfg.mission.seed, config_name=cfg.mission.name,
+                                         imu_saturated_samples=m.sensor.accel.saturated if sensors else -1)
+                n_before = len(io.values["events"])
+            steps[stage.name](io.view(stage))
+        carried = io.values["events"][n_before:]      # dynamics' events of the advance go with the next step

@@ -7,7 +7,6 @@ until every per-step topic holds the final step, closes the file, and says
 """
 from __future__ import annotations
 
-import importlib
 import sys
 import time
 from pathlib import Path
@@ -17,18 +16,13 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rocket_msgs.msg import RunStatus, StepAck
 
 from rocket_core.ros import conversions as cv
-from rocket_core.ros.participant import EXIT_OK, load_node_config, spin_node, steady_timer
+from rocket_core.ros.participant import EXIT_OK, load_node_config, msg_class, spin_node, steady_timer
 from rocket_core.ros.qos import profile, qos_yaml
-from rocket_core.schedule import TOPICS, acknowledges
+from rocket_core.schedule import TOPICS, acknowledges, outputs_of
 
 from .mcap_io import BagWriter, stamp_ns
 
 DRAIN_TIMEOUT_S = 5.0
-
-
-def msg_class(type_name: str):
-    pkg, _, name = type_name.split("/")
-    return getattr(importlib.import_module(f"{pkg}.msg"), name)
 
 
 class RecorderNode(Node):
@@ -44,7 +38,8 @@ class RecorderNode(Node):
             qos = profile(topic.qos)
             self.bag.add_topic(topic.name, topic.type, "".join(qos_yaml(qos) for _ in topic.producers))
             self.create_subscription(msg_class(topic.type), topic.name, self._make_cb(key, topic.name), qos, raw=True)
-        self.ack_pub = self.create_publisher(StepAck, TOPICS["recorder_ack"].name, profile("lockstep"))
+        (ack,) = outputs_of("recorder")
+        self.ack_pub = self.create_publisher(StepAck, TOPICS[ack].name, profile(TOPICS[ack].qos))
         self.ready_pub = self.create_publisher(StepAck, TOPICS["ready"].name, profile("latched"))
         self.is_ready = False
         self.final_step = None

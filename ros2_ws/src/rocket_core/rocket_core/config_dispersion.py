@@ -36,10 +36,12 @@ VARIABLES = {
     "added_wind_speed_mps": ("addition", 0.0, "a uniform wind added to the mean wind"),
     "added_wind_from_deg": ("addition", 0.0, "where that uniform wind blows from (clockwise from north)"),
     "atmosphere": ("choice", "nominal", "the model atmosphere of the flight"),
+    "turbulence_intensity_factor": ("multiplication", 1.0, "every turbulence sigma (environment.turbulence on)"),
 }
 ATMOSPHERE_CHOICES = ("us76", "mil_hdbk_310", "hot_day", "cold_day")
-NOT_YET = {"turbulence_seed": "turbulence is not in the batch path yet",
-           "turbulence_intensity": "turbulence is not in the batch path yet"}
+# not variables: with environment.turbulence on, every flight has its own turbulence stream
+NOT_YET = {"turbulence_seed": "each flight draws its own turbulence seed (column input_turbulence_seed) whenever "
+                              "environment.turbulence.enabled is true"}
 
 
 class VariableCfg(_Strict):

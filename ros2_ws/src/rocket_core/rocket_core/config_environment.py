@@ -79,6 +79,7 @@ class TurbulenceCfg(_Strict):
                                               description="low-altitude intensity; default: the mean wind at 20 ft")
     angular_rates: bool = True
     span_m: Optional[float] = Field(default=None, gt=0, le=100, description="b of eqs 11-15; default fin tip to tip")
+    intensity_factor: float = Field(default=1.0, gt=0, le=10, description="multiplies every sigma (Monte Carlo)")
 
 
 class EnvironmentCfg(_Strict):

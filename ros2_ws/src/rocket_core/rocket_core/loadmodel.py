@@ -49,13 +49,20 @@ class AeroCoefficients(NamedTuple):
 
 
 @kernel
-def air_velocity(q_body_to_ned, velocity_ned, wind_ned, gust_body, turbulence_body) -> tuple:
-    """Air-relative velocity of the CG in body FRD: the Earth-relative velocity less the mean wind,
-    in body axes, less the gust and turbulence velocities (already in body axes)."""
-    c = quat_to_dcm(q_body_to_ned)
-    vb = rotate_t(c, (velocity_ned[0] - wind_ned[0], velocity_ned[1] - wind_ned[1], velocity_ned[2] - wind_ned[2]))
+def air_velocity_dcm(c_body_to_ref, velocity_ref, wind_ref, gust_body, turbulence_body) -> tuple:
+    """Air-relative velocity of the CG in body FRD (the one place of this formula): the Earth-relative
+    velocity less the mean wind, both in a reference frame (NED or ECEF) that c_body_to_ref rotates body
+    vectors into, turned into body axes, less the gust and turbulence velocities (body axes)."""
+    vb = rotate_t(c_body_to_ref, (velocity_ref[0] - wind_ref[0], velocity_ref[1] - wind_ref[1],
+                                  velocity_ref[2] - wind_ref[2]))
     return (vb[0] - gust_body[0] - turbulence_body[0], vb[1] - gust_body[1] - turbulence_body[1],
             vb[2] - gust_body[2] - turbulence_body[2])
+
+
+@kernel
+def air_velocity(q_body_to_ned, velocity_ned, wind_ned, gust_body, turbulence_body) -> tuple:
+    """:func:`air_velocity_dcm` of the attitude body->NED and NED velocity and wind."""
+    return air_velocity_dcm(quat_to_dcm(q_body_to_ned), velocity_ned, wind_ned, gust_body, turbulence_body)
 
 
 def air_velocity_body(q_body_to_ned, velocity_ned, env) -> tuple:

@@ -36,6 +36,25 @@ EXECUTABLES = {
 
 
 @dataclass(frozen=True)
+class Stage:
+    """One model step of the lockstep schedule: the participant that runs it, the topics of step k it
+    needs (all of them) and the topics it publishes."""
+
+    name: str
+    participant: str
+    inputs: tuple
+    outputs: tuple
+
+
+@dataclass(frozen=True)
+class TopicSpec:
+    name: str
+    type: str
+    qos: str            # key of QOS
+    per_step: bool      # one message per lockstep step
+
+
+@dataclass(frozen=True)
 class Topic:
     name: str
     type: str
@@ -58,43 +77,90 @@ QOS = {
     "latched": ("reliable", "transient_local", 32),
 }
 
-TOPICS = {
-    "clock": Topic("/clock", "rosgraph_msgs/msg/Clock", ("dynamics",), (), "clock", True),
-    "state": Topic("/rocket/state", "rocket_msgs/msg/RocketState", ("dynamics",),
-                   ("environment", "aero", "recovery", "virtual_sensor"), "lockstep", True),
-    "environment": Topic("/rocket/environment", "rocket_msgs/msg/Environment", ("environment",),
-                         ("dynamics", "aero", "recovery", "virtual_sensor"), "lockstep", True),
-    "aero_loads": Topic("/rocket/aero_loads", "rocket_msgs/msg/AeroLoads", ("aero",), ("dynamics",),
-                        "lockstep", True),
-    "aeroelastic": Topic("/rocket/aeroelastic", "rocket_msgs/msg/AeroelasticState", ("aero",), (), "sensor", True),
-    "recovery_loads": Topic("/rocket/recovery_loads", "rocket_msgs/msg/RecoveryLoads", ("recovery",),
-                            ("dynamics",), "lockstep", True),
-    "imu": Topic("/imu/data", "sensor_msgs/msg/Imu", ("virtual_sensor",), (), "sensor", False),
-    "gnss": Topic("/gnss/fix", "sensor_msgs/msg/NavSatFix", ("virtual_sensor",), (), "sensor", False),
-    "gnss_vel": Topic("/gnss/vel", "geometry_msgs/msg/TwistWithCovarianceStamped", ("virtual_sensor",), (),
-                      "sensor", False),
-    "baro": Topic("/baro/pressure", "sensor_msgs/msg/FluidPressure", ("virtual_sensor",), (), "sensor", False),
-    "mag": Topic("/mag/field", "sensor_msgs/msg/MagneticField", ("virtual_sensor",), (), "sensor", False),
-    "nav": Topic("/nav/odom", "nav_msgs/msg/Odometry", ("virtual_sensor",), (), "sensor", False),
-    "dead_reckoning": Topic("/nav/dead_reckoning", "nav_msgs/msg/Odometry", ("virtual_sensor",), (), "sensor", False),
-    "ground_truth": Topic("/ground_truth/odom", "nav_msgs/msg/Odometry", ("virtual_sensor",), (), "sensor", True),
-    "sensor_ack": Topic("/lockstep/sensor_ack", "rocket_msgs/msg/StepAck", ("virtual_sensor",), ("dynamics",),
-                        "lockstep", False),
-    "recorder_ack": Topic("/lockstep/recorder_ack", "rocket_msgs/msg/StepAck", ("recorder",), ("dynamics",),
-                          "lockstep", False),
-    "events": Topic("/rocket/events", "rocket_msgs/msg/FlightEvent", ("dynamics", "recovery"), (), "latched", False),
-    "ready": Topic("/lockstep/ready", "rocket_msgs/msg/StepAck",
-                   ("environment", "aero", "recovery", "virtual_sensor", "recorder"), ("dynamics",), "latched", False),
-    "status": Topic("/lockstep/status", "rocket_msgs/msg/RunStatus", ("dynamics",),
-                    ("environment", "aero", "recovery", "virtual_sensor", "recorder"), "latched", False),
+SPECS = {
+    "clock": TopicSpec("/clock", "rosgraph_msgs/msg/Clock", "clock", True),
+    "state": TopicSpec("/rocket/state", "rocket_msgs/msg/RocketState", "lockstep", True),
+    "environment": TopicSpec("/rocket/environment", "rocket_msgs/msg/Environment", "lockstep", True),
+    "aero_loads": TopicSpec("/rocket/aero_loads", "rocket_msgs/msg/AeroLoads", "lockstep", True),
+    "aeroelastic": TopicSpec("/rocket/aeroelastic", "rocket_msgs/msg/AeroelasticState", "sensor", True),
+    "recovery_loads": TopicSpec("/rocket/recovery_loads", "rocket_msgs/msg/RecoveryLoads", "lockstep", True),
+    "imu": TopicSpec("/imu/data", "sensor_msgs/msg/Imu", "sensor", False),
+    "gnss": TopicSpec("/gnss/fix", "sensor_msgs/msg/NavSatFix", "sensor", False),
+    "gnss_vel": TopicSpec("/gnss/vel", "geometry_msgs/msg/TwistWithCovarianceStamped", "sensor", False),
+    "baro": TopicSpec("/baro/pressure", "sensor_msgs/msg/FluidPressure", "sensor", False),
+    "mag": TopicSpec("/mag/field", "sensor_msgs/msg/MagneticField", "sensor", False),
+    "nav": TopicSpec("/nav/odom", "nav_msgs/msg/Odometry", "sensor", False),
+    "dead_reckoning": TopicSpec("/nav/dead_reckoning", "nav_msgs/msg/Odometry", "sensor", False),
+    "ground_truth": TopicSpec("/ground_truth/odom", "nav_msgs/msg/Odometry", "sensor", True),
+    "sensor_ack": TopicSpec("/lockstep/sensor_ack", "rocket_msgs/msg/StepAck", "lockstep", False),
+    "recorder_ack": TopicSpec("/lockstep/recorder_ack", "rocket_msgs/msg/StepAck", "lockstep", False),
+    "events": TopicSpec("/rocket/events", "rocket_msgs/msg/FlightEvent", "latched", False),
+    "ready": TopicSpec("/lockstep/ready", "rocket_msgs/msg/StepAck", "latched", False),
+    "status": TopicSpec("/lockstep/status", "rocket_msgs/msg/RunStatus", "latched", False),
 }
+
+SENSOR_TOPICS = ("imu", "gnss", "gnss_vel", "baro", "mag", "nav", "dead_reckoning", "ground_truth")
+# The stage table: the one statement of the data flow. The in-process runner executes it in this
+# order, every node takes its subscriptions and publications from it, the launch files start its
+# participants, and each topic's producers and consumers below are derived from it.
+STAGES = (
+    Stage("observe", "dynamics", (), ("clock", "state")),
+    Stage("environment", "environment", ("state",), ("environment",)),
+    Stage("aero", "aero", ("state", "environment"), ("aero_loads", "aeroelastic")),
+    Stage("recovery", "recovery", ("state", "environment"), ("recovery_loads", "events")),
+    Stage("sensors", "virtual_sensor", ("state", "environment"), SENSOR_TOPICS + ("sensor_ack",)),
+    Stage("record", "recorder", tuple(k for k in SPECS if k not in ("ready", "status", "recorder_ack")),
+          ("recorder_ack",)),
+    Stage("advance", "dynamics", ("environment", "aero_loads", "recovery_loads", "sensor_ack", "recorder_ack"),
+          ("events",)),
+)
+# the start-up and end of the protocol (not model data): every other participant announces itself,
+# dynamics says how the run ended
+CONTROL = {"ready": (tuple(p for p in PARTICIPANTS if p != "dynamics"), ("dynamics",)),
+           "status": (("dynamics",), tuple(p for p in PARTICIPANTS if p != "dynamics"))}
+
+
+def _derive_topics() -> dict:
+    out = {}
+    for key, spec in SPECS.items():
+        if key in CONTROL:
+            prod, cons = CONTROL[key]
+        else:
+            prod = tuple(dict.fromkeys(s.participant for s in STAGES if key in s.outputs))
+            cons = tuple(dict.fromkeys(s.participant for s in STAGES if key in s.inputs and s.participant != "recorder"))
+        out[key] = Topic(spec.name, spec.type, prod, cons, spec.qos, spec.per_step)
+    return out
+
+
+TOPICS = _derive_topics()
+
+
+def stages_of(participant: str) -> tuple:
+    return tuple(s for s in STAGES if s.participant == participant)
+
+
+def inputs_of(participant: str) -> tuple:
+    """Topic keys a participant subscribes to (its stages' inputs, its own outputs left out)."""
+    own = set(outputs_of(participant))
+    return tuple(dict.fromkeys(k for s in stages_of(participant) for k in s.inputs if k not in own))
+
+
+def outputs_of(participant: str) -> tuple:
+    """Topic keys a participant publishes (its stages' outputs)."""
+    return tuple(dict.fromkeys(k for s in stages_of(participant) for k in s.outputs))
+
+
+def node_list() -> tuple:
+    """(package, executable, node name) of every participant, in the schedule's order (the launch files)."""
+    return tuple(EXECUTABLES[p] + (p,) for p in PARTICIPANTS)
+
 
 # The sensor and the recorder acknowledge every ACK_EVERY-th step. Dynamics advances from
 # step k when environment, aero and recovery of step k are in and both acks of the last
 # acknowledged step at least ACK_EVERY behind k (so they lag by fewer than 2 * ACK_EVERY
 # steps, well inside the depth-100 queues, and stay off the critical path).
 ACK_EVERY = 10
-DYNAMICS_WAITS = ("environment", "aero_loads", "recovery_loads", "sensor_ack", "recorder_ack")
+DYNAMICS_WAITS = next(s.inputs for s in STAGES if s.name == "advance")
 ACK_TOPICS = ("sensor_ack", "recorder_ack")
 
 

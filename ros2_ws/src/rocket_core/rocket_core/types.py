@@ -57,11 +57,6 @@ class EnvironmentSample:
     turbulence_sigma: tuple = (0.0, 0.0, 0.0)
     turbulence_length: tuple = (0.0, 0.0, 0.0)
 
-    def air_body(self, v_mean_air_body) -> tuple:
-        """Air-relative velocity in body axes: mean-wind-relative velocity minus gust and turbulence."""
-        g, u = self.gust_body, self.turbulence_body
-        return (v_mean_air_body[0] - g[0] - u[0], v_mean_air_body[1] - g[1] - u[1], v_mean_air_body[2] - g[2] - u[2])
-
     def air_rates(self, omega_body) -> tuple:
         """Body rates relative to the turbulent air (for the damping terms)."""
         r = self.turbulence_rates

@@ -13,14 +13,15 @@ import sys
 import time
 
 from rclpy.node import Node
-from rocket_msgs.msg import AeroLoads, Environment, FlightEvent, RecoveryLoads, RocketState, RunStatus, StepAck
+from rocket_msgs.msg import RunStatus, StepAck
 from rosgraph_msgs.msg import Clock
 
 from rocket_core.ros import conversions as cv
-from rocket_core.ros.participant import (EXIT_ERROR, EXIT_OK, EXIT_TIMEOUT, load_node_config, spin_node,
-                                         steady_timer, wait_matched)
+from rocket_core.ros.participant import (EXIT_ERROR, EXIT_OK, EXIT_TIMEOUT, load_node_config, msg_class,
+                                         spin_node, steady_timer, wait_matched)
 from rocket_core.ros.qos import topic_profile
-from rocket_core.schedule import ACK_TOPICS, PARTICIPANTS, TOPICS, needed_steps, producer_of, subscribers_of
+from rocket_core.schedule import (ACK_TOPICS, PARTICIPANTS, TOPICS, inputs_of, needed_steps, outputs_of, producer_of,
+                                  subscribers_of)
 
 from .model import DynamicsModel
 
@@ -36,12 +37,11 @@ class DynamicsNode(Node):
         self.dt = self.cfg.mission.exchange_step_s
         self.timeout = self.cfg.mission.participant_timeout_s
         self.model = DynamicsModel(self.cfg)
-        outs = {"clock": Clock, "state": RocketState, "events": FlightEvent, "status": RunStatus}
+        outs = {k: msg_class(TOPICS[k].type) for k in outputs_of("dynamics") + ("status",)}
         self.pubs = {k: self.create_publisher(c, TOPICS[k].name, topic_profile(k)) for k, c in outs.items()}
         self.expected = {k: len(subscribers_of(k)) for k in outs}
         self.expected["status"] = len(TOPICS["status"].consumers)
-        ins = {"environment": Environment, "aero_loads": AeroLoads, "recovery_loads": RecoveryLoads,
-               "sensor_ack": StepAck, "recorder_ack": StepAck}
+        ins = {k: msg_class(TOPICS[k].type) for k in inputs_of("dynamics")}
         self.buf = {k: {} for k in ins if k not in ACK_TOPICS}
         self.acked = {k: -1 for k in ACK_TOPICS}
         for k, c in ins.items():

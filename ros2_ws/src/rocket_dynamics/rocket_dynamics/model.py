@@ -17,10 +17,11 @@ from dataclasses import dataclass, replace
 
 from rocket_core import frames
 from rocket_core.earth import earth_from_config
-from rocket_core.frames import (dcm_ned_to_ecef, dcm_to_quat, ecef_to_geodetic, quat_mul, rotate, rotate_t,
+from rocket_core.frames import (dcm_ned_to_ecef, dcm_to_quat, ecef_to_geodetic, quat_mul, rotate_t,
                                 transpose)
+from rocket_core.events import apogee_reached
 from rocket_core.jit import kernel
-from rocket_core.loadmodel import NO_PARACHUTE, ZERO_COEFFICIENTS, aero_loads, parachute_force
+from rocket_core.loadmodel import NO_PARACHUTE, ZERO_COEFFICIENTS, aero_loads, air_velocity_dcm, parachute_force
 from rocket_core.types import (PHASE_FLIGHT, PHASE_LANDED, PHASE_PAD, PHASE_RAIL, FlightEvent,
                                VehicleState)
 
@@ -65,9 +66,7 @@ def held_coefficient_loads(t, y, c_be, c, has_aero, chute, rho, wind_ecef, gust_
                            turbulence_rates):
     """Aero and parachute force and moment (body FRD, about the CG) at a stage's state y, from the coefficient
     set, parachute drag area, density, mean wind (ECEF), gust and turbulence held over the exchange step."""
-    va = rotate_t(c_be, (y[3] - wind_ecef[0], y[4] - wind_ecef[1], y[5] - wind_ecef[2]))
-    va = (va[0] - gust_body[0] - turbulence_body[0], va[1] - gust_body[1] - turbulence_body[1],
-          va[2] - gust_body[2] - turbulence_body[2])
+    va = air_velocity_dcm(c_be, (y[3], y[4], y[5]), wind_ecef, gust_body, turbulence_body)
     w = (y[10] - turbulence_rates[0], y[11] - turbulence_rates[1], y[12] - turbulence_rates[2])
     fx = fy = fz = mx = my = mz = 0.0
     if has_aero:
@@ -133,7 +132,7 @@ def flight_events(flags, t_old, y_old, t, y, thrust, burn_time, rail_r0, rail_ax
     if rail_exited:
         lat, lon, h = ecef_to_geodetic(y[0], y[1], y[2])
         vd = rotate_t(dcm_ned_to_ecef(lat, lon), (y[3], y[4], y[5]))[2]
-        if not apogee and burnout and vd >= 0.0:
+        if not apogee and apogee_reached(True, burnout, vd):
             apogee = e_apo = True
             h_apo = h - h_ground
         if not landed and h - h_ground <= 0.0:

@@ -3,8 +3,6 @@ from __future__ import annotations
 
 import sys
 
-from rocket_msgs.msg import Environment, RocketState
-
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import Participant, spin_node
 
@@ -13,7 +11,7 @@ from .model import EnvironmentModel
 
 class EnvironmentNode(Participant):
     def __init__(self):
-        super().__init__("environment", {"state": RocketState}, {"environment": Environment})
+        super().__init__("environment")
         self.model = EnvironmentModel(self.cfg)
 
     def on_step(self, step, msgs):

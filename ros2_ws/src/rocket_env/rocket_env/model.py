@@ -21,6 +21,7 @@ from .turbulence import VonKarman
 from .wind import WindModel
 
 FT20 = 20 * 0.3048
+TURBULENCE_STREAM = "environment/turbulence"
 
 
 class EnvironmentModel:
@@ -42,7 +43,7 @@ class EnvironmentModel:
             span = t.span_m if t.span_m is not None else 2.0 * f.span_m + cfg.vehicle.body.diameter_m
             w20 = t.wind_at_20ft_mps if t.wind_at_20ft_mps is not None else self.wind.speed_at(FT20)
             self.turb = VonKarman(self.dt, w20, t.probability_of_exceedance, span, t.angular_rates,
-                                  stream(cfg.mission.seed, "environment/turbulence"))
+                                  stream(cfg.mission.seed, TURBULENCE_STREAM), t.intensity_factor)
 
     def atmosphere(self, altitude_m: float, height_agl_m: float) -> AtmosphereState:
         """Model atmosphere, replaced by the sounding's T and p inside its height range."""

@@ -30,9 +30,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rocket_core.interp import interp_hold
+from rocket_core.jit import kernel
+
 FT = 0.3048
 # probability of exceedance -> sigma [ft/s] at altitudes [ft] (physics-notes 1.5)
-SIGMA_ALT_FT = (500, 1750, 3750, 7500, 15000, 25000, 35000, 45000, 55000, 65000, 75000, 80000)
+SIGMA_ALT_FT = (500.0, 1750.0, 3750.0, 7500.0, 15000.0, 25000.0, 35000.0, 45000.0, 55000.0, 65000.0, 75000.0,
+                80000.0)
 SIGMA_TABLE_FTPS = {
     2e-1: (3.2, 2.2, 1.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
     1e-1: (4.2, 3.6, 3.3, 1.6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
@@ -47,34 +51,39 @@ V_MIN = 5.0   # m/s: the frozen-field filters need a positive airspeed (on the p
 
 def high_altitude_sigma(h_ft: float, p_exceed: float) -> float:
     """sigma [ft/s] of the medium/high-altitude table, linear in altitude, held past its ends."""
-    return float(np.interp(h_ft, SIGMA_ALT_FT, SIGMA_TABLE_FTPS[p_exceed]))
+    return interp_hold(SIGMA_ALT_FT, SIGMA_TABLE_FTPS[p_exceed], h_ft)
 
 
 def scales(h_m: float, w20_mps: float, p_exceed: float):
     """((Lu, Lv, Lw) [m], (su, sv, sw) [m/s]) at height h above ground (MIL-HDBK-1797)."""
+    return turbulence_scales(h_m, w20_mps, SIGMA_TABLE_FTPS[p_exceed])
+
+
+@kernel
+def turbulence_scales(h_m, w20_mps, sigma_row_ftps):
+    """((Lu, Lv, Lw) [m], (su, sv, sw) [m/s]) at height h above ground for one row of the
+    probability-of-exceedance table (MIL-HDBK-1797): low-altitude below 1000 ft, the table above
+    2000 ft, linear between."""
     h = max(h_m / FT, 10.0)
-
-    def low(hh):
-        k = 0.177 + 0.000823 * hh
-        lu = hh / k ** 1.2
-        sw = 0.1 * w20_mps / FT
-        su = sw / k ** 0.4
-        return (lu, lu / 2.0, hh / 2.0), (su, su, sw)
-
-    def high(hh):
-        s = high_altitude_sigma(hh, p_exceed)
-        return (2500.0, 1250.0, 1250.0), (s, s, s)
-
+    hl = min(h, 1000.0)
+    k = 0.177 + 0.000823 * hl
+    lu_low = hl / k ** 1.2
+    sw_low = 0.1 * w20_mps / FT
+    su_low = sw_low / k ** 0.4
+    s_high = interp_hold(SIGMA_ALT_FT, sigma_row_ftps, max(h, 2000.0))
     if h <= 1000.0:
-        lengths, sig = low(h)
+        lu, lv, lw, su, sv, sw = lu_low, lu_low / 2.0, hl / 2.0, su_low, su_low, sw_low
     elif h >= 2000.0:
-        lengths, sig = high(h)
+        lu, lv, lw, su, sv, sw = 2500.0, 1250.0, 1250.0, s_high, s_high, s_high
     else:
         f = (h - 1000.0) / 1000.0
-        (l0, s0), (l1, s1) = low(1000.0), high(2000.0)
-        lengths = tuple(a + f * (b - a) for a, b in zip(l0, l1))
-        sig = tuple(a + f * (b - a) for a, b in zip(s0, s1))
-    return tuple(v * FT for v in lengths), tuple(v * FT for v in sig)
+        lu = lu_low + f * (2500.0 - lu_low)
+        lv = lu_low / 2.0 + f * (1250.0 - lu_low / 2.0)
+        lw = hl / 2.0 + f * (1250.0 - hl / 2.0)
+        su = su_low + f * (s_high - su_low)
+        sv = su
+        sw = sw_low + f * (s_high - sw_low)
+    return (lu * FT, lv * FT, lw * FT), (su * FT, sv * FT, sw * FT)
 
 
 # ------------------------------------------------------------------ spectra (one-sided, omega in rad/s)
@@ -121,48 +130,101 @@ GAIN_FIX_U = 1.0 / math.sqrt(_variance_ratio(_tf_u, 1.0))      # Tu = Lu / V
 GAIN_FIX_VW = 1.0 / math.sqrt(_variance_ratio(_tf_vw, 2.0))    # Tv = 2 Lv / V
 
 
-def _binom_matrix(n: int):
-    """M[j][i]: coefficient of z^-j in (1 - z^-1)^i (1 + z^-1)^(n - i)."""
-    out = [[0.0] * (n + 1) for _ in range(n + 1)]
-    for i in range(n + 1):
-        p = np.polynomial.polynomial.polymul(np.polynomial.polynomial.polypow([1.0, -1.0], i),
-                                             np.polynomial.polynomial.polypow([1.0, 1.0], n - i))
-        for j in range(n + 1):
-            out[j][i] = float(p[j])
-    return out
-
-
-_M = {n: _binom_matrix(n) for n in (1, 2, 3)}
-
-
-def bilinear(num, den, dt):
-    """Tustin transform of N(s)/D(s) (ascending powers) -> (b, a) in z^-1, a[0] = 1."""
-    n = len(den) - 1
-    num = tuple(num) + (0.0,) * (n + 1 - len(num))
+@kernel
+def tustin1(n0, n1, d0, d1, dt):
+    """Bilinear transform of (n0 + n1 s) / (d0 + d1 s) -> (b, a) in z^-1 with a[0] = 1."""
     k = 2.0 / dt
-    nk = [c * k ** i for i, c in enumerate(num)]
-    dk = [c * k ** i for i, c in enumerate(den)]
-    m = _M[n]
-    b = [sum(m[j][i] * nk[i] for i in range(n + 1)) for j in range(n + 1)]
-    a = [sum(m[j][i] * dk[i] for i in range(n + 1)) for j in range(n + 1)]
-    a0 = a[0]
-    return [x / a0 for x in b], [x / a0 for x in a]
+    nk1, dk1 = n1 * k, d1 * k
+    a0 = d0 + dk1
+    return ((n0 + nk1) / a0, (n0 - nk1) / a0), (1.0, (d0 - dk1) / a0)
 
 
-class Df2t:
-    """Transposed direct form II with coefficients that may change between samples."""
+@kernel
+def tustin2(n0, n1, n2, d0, d1, d2, dt):
+    """Bilinear transform of a second-order N(s) / D(s) (ascending powers)."""
+    k = 2.0 / dt
+    nk1, nk2, dk1, dk2 = n1 * k, n2 * k * k, d1 * k, d2 * k * k
+    a0 = d0 + dk1 + dk2
+    return (((n0 + nk1 + nk2) / a0, (2.0 * n0 - 2.0 * nk2) / a0, (n0 - nk1 + nk2) / a0),
+            (1.0, (2.0 * d0 - 2.0 * dk2) / a0, (d0 - dk1 + dk2) / a0))
 
-    def __init__(self, order: int):
-        self.z = [0.0] * order
 
-    def __call__(self, b, a, x: float) -> float:
-        z = self.z
-        y = b[0] * x + z[0]
-        n = len(z)
-        for i in range(n - 1):
-            z[i] = b[i + 1] * x - a[i + 1] * y + z[i + 1]
-        z[n - 1] = b[n] * x - a[n] * y
-        return y
+@kernel
+def tustin3(n0, n1, n2, n3, d0, d1, d2, d3, dt):
+    """Bilinear transform of a third-order N(s) / D(s) (ascending powers)."""
+    k = 2.0 / dt
+    nk1, nk2, nk3 = n1 * k, n2 * k * k, n3 * k * k * k
+    dk1, dk2, dk3 = d1 * k, d2 * k * k, d3 * k * k * k
+    a0 = d0 + dk1 + dk2 + dk3
+    return (((n0 + nk1 + nk2 + nk3) / a0, (3.0 * n0 + nk1 - nk2 - 3.0 * nk3) / a0,
+             (3.0 * n0 - nk1 - nk2 + 3.0 * nk3) / a0, (n0 - nk1 + nk2 - nk3) / a0),
+            (1.0, (3.0 * d0 + dk1 - dk2 - 3.0 * dk3) / a0, (3.0 * d0 - dk1 - dk2 + 3.0 * dk3) / a0,
+             (d0 - dk1 + dk2 - dk3) / a0))
+
+
+@kernel
+def filter_coefficients(lengths, sig, v, span, dt):
+    """Discrete (b, a) of the u, v, w, p, q, r forming filters at airspeed v (Tustin at dt)."""
+    lu, lv, lw = lengths
+    su, sv, sw = sig
+    tu = lu / v
+    bu, au = tustin2(1.0, 0.25 * tu, 0.0, 1.0, 1.357 * tu, 0.1987 * tu * tu, dt)
+    gu = su * math.sqrt(2.0 * lu / (math.pi * v)) * GAIN_FIX_U
+    tv = 2.0 * lv / v
+    bv, av = tustin3(1.0, 2.7478 * tv, 0.3398 * tv * tv, 0.0, 1.0, 2.9958 * tv, 1.9754 * tv * tv,
+                     0.1539 * tv ** 3, dt)
+    gv = sv * math.sqrt(2.0 * lv / (math.pi * v)) * GAIN_FIX_VW
+    tw = 2.0 * lw / v
+    bw, aw = tustin3(1.0, 2.7478 * tw, 0.3398 * tw * tw, 0.0, 1.0, 2.9958 * tw, 1.9754 * tw * tw,
+                     0.1539 * tw ** 3, dt)
+    gw = sw * math.sqrt(2.0 * lw / (math.pi * v)) * GAIN_FIX_VW
+    tp = 4.0 * span / (math.pi * v)
+    bp, ap = tustin1(1.0, 0.0, 1.0, tp, dt)
+    gp = sw * math.sqrt(0.8 / v) * (math.pi / (4.0 * span)) ** (1.0 / 6.0) / (2.0 * lw) ** (1.0 / 3.0)
+    bq, aq = tustin1(0.0, 1.0 / v, 1.0, tp, dt)
+    br, ar = tustin1(0.0, 1.0 / v, 1.0, 3.0 * span / (math.pi * v), dt)
+    return (((bu[0] * gu, bu[1] * gu, bu[2] * gu), au),
+            ((bv[0] * gv, bv[1] * gv, bv[2] * gv, bv[3] * gv), av),
+            ((bw[0] * gw, bw[1] * gw, bw[2] * gw, bw[3] * gw), aw),
+            ((bp[0] * gp, bp[1] * gp), ap), (bq, aq), (br, ar))
+
+
+@kernel
+def von_karman_step(z, height_agl_m, airspeed_mps, w20_mps, sigma_row_ftps, intensity, span, rates, dt, noise):
+    """One exchange step of the forming filters (transposed direct form II, explicit state).
+
+    z: the 11 filter states (u 2, v 3, w 3, p, q, r); noise: 4 unit white-noise samples already scaled
+    by sqrt(pi / dt); intensity multiplies every sigma. Returns ((u, v, w) [m/s], (p, q, r) [rad/s],
+    sigmas, lengths, new z)."""
+    v = max(airspeed_mps, V_MIN)
+    lengths, s0 = turbulence_scales(height_agl_m, w20_mps, sigma_row_ftps)
+    sig = (s0[0] * intensity, s0[1] * intensity, s0[2] * intensity)
+    (bu, au), (bv, av), (bw, aw), (bp, ap), (bq, aq), (br, ar) = filter_coefficients(lengths, sig, v, span, dt)
+    x = noise[0]
+    u = bu[0] * x + z[0]
+    zu0 = bu[1] * x - au[1] * u + z[1]
+    zu1 = bu[2] * x - au[2] * u
+    x = noise[1]
+    vv = bv[0] * x + z[2]
+    zv0 = bv[1] * x - av[1] * vv + z[3]
+    zv1 = bv[2] * x - av[2] * vv + z[4]
+    zv2 = bv[3] * x - av[3] * vv
+    x = noise[2]
+    w = bw[0] * x + z[5]
+    zw0 = bw[1] * x - aw[1] * w + z[6]
+    zw1 = bw[2] * x - aw[2] * w + z[7]
+    zw2 = bw[3] * x - aw[3] * w
+    zp, zq, zr = z[8], z[9], z[10]
+    p = q = r = 0.0
+    if rates:
+        x = noise[3]
+        p = bp[0] * x + zp
+        zp = bp[1] * x - ap[1] * p
+        q = bq[0] * w + zq
+        zq = bq[1] * w - aq[1] * q
+        r = br[0] * vv + zr
+        zr = br[1] * vv - ar[1] * r
+    return (u, vv, w), (p, q, r), sig, lengths, (zu0, zu1, zv0, zv1, zv2, zw0, zw1, zw2, zp, zq, zr)
 
 
 @dataclass(frozen=True)
@@ -171,6 +233,9 @@ class TurbulenceSample:
     rates_body: tuple        # p, q, r [rad/s]
     sigma: tuple             # su, sv, sw [m/s]
     lengths: tuple           # Lu, Lv, Lw [m] (MIL-HDBK-1797)
+
+
+ZERO_STATE = (0.0,) * 11
 
 
 class VonKarman:
@@ -184,52 +249,30 @@ class VonKarman:
     span_m : float, span b for the angular rates
     rates : bool, generate p, q, r
     rng : numpy Generator
+    intensity : float, multiplies every sigma (1: the tables' values)
     """
 
-    def __init__(self, dt, w20_mps, p_exceed, span_m, rates, rng):
+    def __init__(self, dt, w20_mps, p_exceed, span_m, rates, rng, intensity=1.0):
         if p_exceed not in SIGMA_TABLE_FTPS:
             raise ValueError(f"probability of exceedance {p_exceed}: accepted {sorted(SIGMA_TABLE_FTPS)}")
         self.dt, self.w20, self.pe, self.b, self.rates, self.rng = dt, w20_mps, p_exceed, span_m, rates, rng
-        self.f = {k: Df2t(n) for k, n in (("u", 2), ("v", 3), ("w", 3), ("p", 1), ("q", 1), ("r", 1))}
+        self.intensity = intensity
+        self.row = SIGMA_TABLE_FTPS[p_exceed]
+        self.z = ZERO_STATE
         self.noise_scale = math.sqrt(math.pi / dt)
+
+    def kernel_params(self) -> tuple:
+        """(W20, sigma table row, intensity, span, rates, dt) of :func:`von_karman_step`."""
+        return self.w20, self.row, self.intensity, self.b, self.rates, self.dt
 
     def coefficients(self, lengths, sig, v):
         """Discrete (b, a) of the u, v, w, p, q, r filters at airspeed v."""
-        lu, lv, lw = lengths
-        su, sv, sw = sig
-        out = {}
-        bu, au = bilinear(*_tf_u(lu / v), self.dt)
-        gu = su * math.sqrt(2.0 * lu / (math.pi * v)) * GAIN_FIX_U
-        out["u"] = ([c * gu for c in bu], au)
-        for key, ll, ss in (("v", lv, sv), ("w", lw, sw)):
-            bb, aa = bilinear(*_tf_vw(2.0 * ll / v), self.dt)
-            g = ss * math.sqrt(2.0 * ll / (math.pi * v)) * GAIN_FIX_VW
-            out[key] = ([c * g for c in bb], aa)
-        b = self.b
-        tp = 4.0 * b / (math.pi * v)
-        bp, ap = bilinear((1.0,), (1.0, tp), self.dt)
-        gp = sw * math.sqrt(0.8 / v) * (math.pi / (4.0 * b)) ** (1.0 / 6.0) / (2.0 * lw) ** (1.0 / 3.0)
-        out["p"] = ([c * gp for c in bp], ap)
-        bq, aq = bilinear((0.0, 1.0 / v), (1.0, tp), self.dt)
-        out["q"] = (bq, aq)
-        br, ar = bilinear((0.0, 1.0 / v), (1.0, 3.0 * b / (math.pi * v)), self.dt)
-        out["r"] = (br, ar)
-        return out
+        return dict(zip("uvwpqr", filter_coefficients(lengths, sig, v, self.b, self.dt)))
 
     def step(self, height_agl_m: float, airspeed_mps: float) -> TurbulenceSample:
         """One sample of body-axis turbulence (draws 4 normal numbers in a fixed order)."""
-        v = max(airspeed_mps, V_MIN)
-        lengths, sig = scales(height_agl_m, self.w20, self.pe)
-        c = self.coefficients(lengths, sig, v)
         n = self.rng.standard_normal(4) * self.noise_scale
-        f = self.f
-        u = f["u"](*c["u"], n[0])
-        vv = f["v"](*c["v"], n[1])
-        w = f["w"](*c["w"], n[2])
-        if self.rates:
-            p = f["p"](*c["p"], n[3])
-            q = f["q"](*c["q"], w)
-            r = f["r"](*c["r"], vv)
-        else:
-            p = q = r = 0.0
-        return TurbulenceSample((u, vv, w), (p, q, r), sig, lengths)
+        vel, rates, sig, lengths, self.z = von_karman_step(
+            self.z, height_agl_m, airspeed_mps, self.w20, self.row, self.intensity, self.b, self.rates, self.dt,
+            (float(n[0]), float(n[1]), float(n[2]), float(n[3])))
+        return TurbulenceSample(vel, rates, sig, lengths)

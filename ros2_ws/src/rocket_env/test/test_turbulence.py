@@ -80,3 +80,16 @@ def test_one_minus_cosine_gust_is_eq9(length, amp):
     assert one_minus_cosine(length / 2, length, amp) == pytest.approx(amp / 2, abs=1e-15)
     assert one_minus_cosine(length, length, amp) == amp
     assert one_minus_cosine(2 * length, length, amp) == amp
+
+
+@pytest.mark.parametrize("num,den", [((1.0, 0.0), (1.0, 0.4)), ((0.0, 2.0), (1.0, 0.3)),
+                                     ((1.0, 0.25, 0.0), (1.0, 1.357, 0.1987)),
+                                     ((1.0, 2.7478, 0.3398, 0.0), (1.0, 2.9958, 1.9754, 0.1539))])
+def test_tustin_kernels_equal_scipy_bilinear(num, den):
+    from scipy.signal import bilinear
+    from rocket_env.turbulence import tustin1, tustin2, tustin3
+    fn = {2: tustin1, 3: tustin2, 4: tustin3}[len(den)]
+    b, a = fn(*num, *den, DT)
+    bs, as_ = bilinear(num[::-1], den[::-1], fs=1.0 / DT)       # scipy: descending powers
+    np.testing.assert_allclose(b, bs / as_[0] * 1.0, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(a, as_ / as_[0], rtol=1e-12, atol=1e-15)

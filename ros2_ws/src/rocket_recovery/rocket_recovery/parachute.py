@@ -10,8 +10,9 @@ exchange step at or after trigger + delay.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
+from rocket_core.events import apogee_reached
 from rocket_core.jit import kernel
 from rocket_core.loadmodel import ParachuteLoad, air_velocity_body, parachute_force
 from rocket_core.types import PHASE_FLIGHT, FlightEvent, RecoveryOutput
@@ -73,7 +74,7 @@ class RecoveryModel:
         airspeed = math.sqrt(sum(c * c for c in va))
         packed = (rs.apogee_t,) + rs.trigger_t + rs.open_t + rs.v0
         new, (cds, rate, cmax, dep0, dep1, fill0, fill1) = recovery_update(
-            packed, self.kernel_rows(), t, state.velocity_ned[2] >= 0.0, state.phase == PHASE_FLIGHT,
+            packed, self.kernel_rows(), t, state.velocity_ned[2], state.phase == PHASE_FLIGHT,
             state.thrust, state.height_agl_m, airspeed)
         events = [FlightEvent(f"{c.name}_deploy", t, state.step, airspeed, "recovery")
                   for c, dep in zip(self.canopies, (dep0, dep1)) if dep]
@@ -115,7 +116,7 @@ def canopy_trigger(row, trig, opn, v0, apogee_t, t, descending, height_agl, airs
 
 
 @kernel
-def recovery_update(rs, rows, t, descending, flying, thrust, height_agl, airspeed):
+def recovery_update(rs, rows, t, v_down, flying, thrust, height_agl, airspeed):
     """One recovery step: apogee latch (first descending step in flight after burnout), both canopies'
     triggers and deployment, and the open canopies' drag area.
 
@@ -123,7 +124,8 @@ def recovery_update(rs, rows, t, descending, flying, thrust, height_agl, airspee
     Returns (new rs, (C_D S, its rate, full C_D S, drogue deployed now, main deployed now, fills)).
     """
     apogee_t = rs[0]
-    if flying and math.isnan(apogee_t) and descending and thrust == 0.0:
+    descending = v_down >= 0.0
+    if math.isnan(apogee_t) and apogee_reached(flying, thrust == 0.0, v_down):
         apogee_t = t
     tr0, op0, v00, dep0 = canopy_trigger(rows[0], rs[1], rs[3], rs[5], apogee_t, t, descending, height_agl, airspeed)
     tr1, op1, v01, dep1 = canopy_trigger(rows[1], rs[2], rs[4], rs[6], apogee_t, t, descending, height_agl, airspeed)

@@ -3,8 +3,6 @@ from __future__ import annotations
 
 import sys
 
-from rocket_msgs.msg import Environment, FlightEvent, RecoveryLoads, RocketState
-
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import Participant, spin_node
 
@@ -13,8 +11,7 @@ from .parachute import RecoveryModel
 
 class RecoveryNode(Participant):
     def __init__(self):
-        super().__init__("recovery", {"state": RocketState, "environment": Environment},
-                         {"recovery_loads": RecoveryLoads, "events": FlightEvent})
+        super().__init__("recovery")
         self.model = RecoveryModel(self.cfg)
         self.rs = self.model.initial_state()
 

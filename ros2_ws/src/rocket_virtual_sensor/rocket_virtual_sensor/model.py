@@ -347,27 +347,3 @@ class SensorModel:
         w_rel = np.array(frames.frd_to_flu(state.omega_body)) - w_e
         return TruthOdometry(state.t, tuple(lf.position_enu(state.position_ecef)), lf.orientation_flu_enu(c_be),
                              tuple(c_be.T @ np.asarray(state.velocity_ecef)), tuple(w_rel))
-
-def build_navigation(cfg, earth, mass_model=None, aero_model=None):
-    """The factory SensorModel calls with the first (pad) state, or None when navigation is off.
-
-    mass_model, aero_model: the twin's, where the caller has them (else built from the config).
-    """
-    if not cfg.sensors.navigation.enabled:
-        return None
-    from .navigation import Navigator, imu_to_cg, model_specific_force, pad_from_state
-    if mass_model is None:
-        from rocket_dynamics.mass import MassModel
-        mass_model = MassModel.from_config(cfg)
-    model_f = None
-    if cfg.sensors.navigation.use_model:
-        if aero_model is None:
-            from rocket_aero.model import AeroModel
-            aero_model = AeroModel(cfg, mass_model)
-        model_f = model_specific_force(mass_model, aero_model)
-    lever = imu_to_cg(cfg, mass_model)
-
-    def make(state, model):
-        return Navigator(cfg, earth, pad_from_state(state, lever(state.t)),
-                         stream(cfg.mission.seed, "virtual_sensor/alignment"), model_f, lever, model.field_ned)
-    return make

@@ -31,11 +31,11 @@ import numpy as np
 
 from rocket_core import frames
 from rocket_core.earth import WGS84_GM
+from rocket_core.rng import stream
 
 from .errors import GM_ALLAN_PEAK
 from .model import LocalFrame, every_steps
 
-OMEGA_E = 7.292115e-5
 ENU_TO_NED = LocalFrame.NED_TO_ENU          # the axis swap is its own inverse
 
 
@@ -90,7 +90,7 @@ class Strapdown:
         self.p = np.array(p, dtype=float)
         self.v = np.array(v, dtype=float)
         self.c = np.array(c_be, dtype=float)
-        self.w_ie = np.array([0.0, 0.0, OMEGA_E])
+        self.w_ie = np.array([0.0, 0.0, earth.omega])      # the configured rate (0: earth.rotation false)
         self._earth_turn = {}
 
     def gravity(self, p):
@@ -405,3 +405,27 @@ def imu_to_cg(cfg, mass):
         # IMU relative to the CG in FRD: (x_cg - s_imu, y, z); the CG relative to the IMU in FLU: flip
         return np.array([-(mass.at(t).x_cg - imu.position_from_nose_m), y, z])
     return r
+
+
+def build_navigation(cfg, earth, mass_model=None, aero_model=None):
+    """The factory SensorModel calls with the first (pad) state, or None when navigation is off.
+
+    mass_model, aero_model: the twin's, where the caller has them (else built from the config).
+    """
+    if not cfg.sensors.navigation.enabled:
+        return None
+    if mass_model is None:
+        from rocket_dynamics.mass import MassModel
+        mass_model = MassModel.from_config(cfg)
+    model_f = None
+    if cfg.sensors.navigation.use_model:
+        if aero_model is None:
+            from rocket_aero.model import AeroModel
+            aero_model = AeroModel(cfg, mass_model)
+        model_f = model_specific_force(mass_model, aero_model)
+    lever = imu_to_cg(cfg, mass_model)
+
+    def make(state, model):
+        return Navigator(cfg, earth, pad_from_state(state, lever(state.t)),
+                         stream(cfg.mission.seed, "virtual_sensor/alignment"), model_f, lever, model.field_ned)
+    return make

@@ -3,26 +3,19 @@ from __future__ import annotations
 
 import sys
 
-from geometry_msgs.msg import TwistWithCovarianceStamped
-from nav_msgs.msg import Odometry
-from rocket_msgs.msg import Environment, RocketState, StepAck
-from sensor_msgs.msg import FluidPressure, Imu, MagneticField, NavSatFix
-
 from rocket_core.earth import earth_from_config
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import Participant, spin_node
 from rocket_core.schedule import acknowledges
 
 from . import conversions as sc
-from .model import SensorModel, build_navigation
+from .model import SensorModel
+from .navigation import build_navigation
 
 
 class SensorNode(Participant):
     def __init__(self):
-        super().__init__("virtual_sensor", {"state": RocketState, "environment": Environment},
-                         {"imu": Imu, "gnss": NavSatFix, "gnss_vel": TwistWithCovarianceStamped,
-                          "baro": FluidPressure, "mag": MagneticField, "nav": Odometry, "dead_reckoning": Odometry,
-                          "ground_truth": Odometry, "sensor_ack": StepAck})
+        super().__init__("virtual_sensor")
         earth = earth_from_config(self.cfg)
         self.model = SensorModel(self.cfg, earth.omega, build_navigation(self.cfg, earth))
 

@@ -1,7 +1,6 @@
 """Sensor samples on standard messages: REP-145 IMU, NavSatFix covariance, Odometry frames."""
 import math
 
-from nav_msgs.msg import Odometry
 from sensor_msgs.msg import NavSatFix
 
 from rocket_virtual_sensor.conversions import gnss_to_msg, imu_to_msg, truth_to_msg
@@ -26,7 +25,7 @@ def test_navsatfix_is_a_valid_diagonal_fix():
 
 def test_odometry_frames_follow_rep105():
     m = truth_to_msg(TruthOdometry(0.5, (1.0, 2.0, 3.0), (1.0, 0.0, 0.0, 0.0), (4.0, 0.0, 0.0), (0.0, 0.0, 0.1)))
-    assert isinstance(m, Odometry)
+    assert (m.header.stamp.sec, m.header.stamp.nanosec) == (0, 500_000_000)
     assert (m.header.frame_id, m.child_frame_id) == ("map", "base_link")
     assert (m.pose.pose.position.x, m.pose.pose.position.z) == (1.0, 3.0)
 

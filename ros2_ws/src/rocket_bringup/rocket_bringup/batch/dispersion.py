@@ -85,6 +85,16 @@ def draws(disp, seed: int, n_flights: int, flights=None) -> dict:
     return out
 
 
+TURBULENCE_SEED_KEY = 1000          # spawn-key slot of the per-flight turbulence seed (after the variables)
+
+
+def turbulence_seeds(seed: int, n_flights: int, flights=None) -> np.ndarray:
+    """Per flight, the seed of its turbulence stream: SeedSequence(seed, spawn_key=(i, 1000)), 63 bits."""
+    idx = np.arange(n_flights) if flights is None else np.asarray(flights, dtype=int)
+    return np.array([int(np.random.SeedSequence(seed, spawn_key=(int(i), TURBULENCE_SEED_KEY))
+                         .generate_state(1, np.uint64)[0] >> np.uint64(1)) for i in idx], dtype=np.int64)
+
+
 def kernel_draws(named: dict, n: int, nominal: dict) -> dict:
     """Named draws completed with the nominal value of every kernel column not dispersed."""
     out = {k: np.asarray(named[k], float) if k in named else np.full(n, nominal[k]) for k in DRAW_COLUMNS}

@@ -48,7 +48,8 @@ def register_model(cfg, model: BatchModel):
 def fly_flights(cfg, named: dict, n: int) -> np.ndarray:
     """Fly n flights with the given named draws (a task: runs on a worker)."""
     m = _model(cfg)
-    return m.run(dispersion.kernel_draws(named, n, _flatten_nominal(m)))
+    seeds = named.get("turbulence_seed")
+    return m.run(dispersion.kernel_draws(named, n, _flatten_nominal(m)), turbulence_seeds=seeds)
 
 
 @dataclass
@@ -114,6 +115,8 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
     nominal = _flatten_nominal(model)
     t0 = time.perf_counter()
     named_all = dispersion.draws(disp, seed, n_total)
+    if model.turbulent:
+        named_all["turbulence_seed"] = dispersion.turbulence_seeds(seed, n_total)
     starts = list(range(0, n_total, bs))
 
     def named_of(s):
@@ -201,6 +204,8 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
     out = np.concatenate([outs[s] for s in starts if s < n])
     inputs = dispersion.kernel_draws({k: v[:n] for k, v in named_all.items()}, n, nominal)
     inputs = {k: v for k, v in inputs.items() if k in named_all}
+    if "turbulence_seed" in named_all:
+        inputs["turbulence_seed"] = named_all["turbulence_seed"][:n]
     return MonteCarloRun(inputs=inputs, results=results_table(out), final_state=out[:, -13:], seed=seed,
                          sampler=disp.sampler, wall_s=time.perf_counter() - t0, warm_up_s=t_warm,
                          stopped_by_rule=stopped, workers=n_workers,

@@ -7,13 +7,15 @@ by calling the same kernel functions the node graph and the in-process runner ca
 RK4 pieces, mass properties, thrust, US76 / MIL-HDBK-310, mean wind, the coefficient
 lookup of eqs 24-28 with the Reynolds correction, the coefficient-hold loads, thrust,
 parachutes and the event logic. Only the loop that sequences them is written here; it
-runs compiled (``compiled(fly_batch)``), each flight to its own touchdown, so a finished
-flight stops costing and flight i's result never depends on the others.
+runs compiled (``compiled(fly)``), each flight to its own touchdown, so a finished flight
+stops costing and flight i's result never depends on the others. Gust and von Karman
+turbulence are flown as the environment model flies them; the turbulence noise comes from
+the flight's own numpy Generator, which numba draws from exactly as numpy does.
 
 What a Monte Carlo flight leaves out: the virtual sensors and the navigation filter (they
-do not act on the trajectory), gust and turbulence (refused by name when a mission enables
-them), the aeroelastic increments (their effect on the nominal apogee is 0.012 m) and the
-upper atmosphere above 86 km (status ``ABOVE_86_KM``).
+do not act on the trajectory), the aeroelastic increments (their effect on the nominal
+apogee is 0.012 m), soundings (refused by name) and the upper atmosphere above 86 km
+(status ``ABOVE_86_KM``).
 
 Dispersions (per-flight column of ``draws``, see ``params.DRAW_COLUMNS``) act as Table 3 says:
 drag (C_A and its slopes), normal force (C_N, C_Y, their moments, slopes: the centre of
@@ -21,7 +23,8 @@ pressure kept) and thrust multiplied; the CG multiplied (the database moments mo
 flight's CG with C_m' = C_m + C_N dx / d); launch elevation and azimuth added (in the
 initial state and rail); parachute C_D multiplied; dry mass multiplied (fixed parts' sums:
 dry CG kept); burn time stretched at constant impulse; ejection delay added to the drogue's
-delay; the mean wind scaled, rotated and a uniform wind added; the atmosphere picked.
+delay; the mean wind scaled, rotated and a uniform wind added; the atmosphere picked; every
+turbulence sigma multiplied.
 """
 from __future__ import annotations
 
@@ -34,12 +37,14 @@ from rocket_core.earth import gravitation
 from rocket_core.frames import quat_to_dcm, rotate
 from rocket_core.interp import interp_or_zero
 from rocket_core.jit import kernel
-from rocket_core.loadmodel import AeroCoefficients, ParachuteLoad, aero_loads, air_velocity, incidence
+from rocket_core.loadmodel import AeroCoefficients, ParachuteLoad, air_velocity, incidence
 from rocket_dynamics.mass import mass_properties
 from rocket_dynamics.model import add_thrust, flight_events, held_coefficient_loads, observe_kinematics, on_rail
 from rocket_dynamics.rigid_body import eom, rk4_combine, rk4_stage
 from rocket_env.atmosphere import us76_layers
+from rocket_env.gust import gust_advance, gust_value
 from rocket_env.mil_hdbk_310 import mil310_at
+from rocket_env.turbulence import von_karman_step
 from rocket_env.wind import from_direction_to_ned, wind_ned_at
 from rocket_recovery.parachute import recovery_update
 
@@ -70,26 +75,38 @@ def disperse_coefficients(c, f_cd, f_cn, dx_over_d):
 
 
 @kernel
-def stage_derivative(t, y, coeffs, chute, rho, wind_ecef, zero, thrust_t, thrust_f, prop_t, prop_m, mk, f_cg,
-                     thrust_dir, nozzle_x, omega, spherical, rail_active, r0, axis):
+def stage_derivative(t, y, coeffs, chute, rho, wind_ecef, gust, turb_v, turb_r, thrust_t, thrust_f, prop_t, prop_m, mk,
+                     f_cg, thrust_dir, nozzle_x, omega, spherical, rail_active, r0, axis):
     """The right-hand side at one RK4 stage (rigid_body.derivative with the coefficient-hold loads)."""
     c = quat_to_dcm((y[6], y[7], y[8], y[9]))
     m, xc, ixx, iyy = mass_properties(t, prop_t, prop_m, mk[0], mk[1], mk[2], mk[3], mk[4], mk[5], mk[6], mk[7],
                                       mk[8])
-    f, mo = held_coefficient_loads(t, y, c, coeffs, True, chute, rho, wind_ecef, zero, zero, zero)
+    f, mo = held_coefficient_loads(t, y, c, coeffs, True, chute, rho, wind_ecef, gust, turb_v, turb_r)
     f, mo = add_thrust(f, mo, interp_or_zero(thrust_t, thrust_f, t), thrust_dir, xc * f_cg, nozzle_x)
     g = gravitation(y[0], y[1], y[2], spherical)
     return eom(y, c, f, mo, m, ixx, iyy, g, omega, rail_active, r0, axis)
 
 
 @kernel
-def fly(y0, r0, axis, rail_length, d, db_values, db_index, s_ref, d_ref, rel_rough, reynolds_on, length,
+def fly(y0, r0, axis, rail_length, d, rng, db_values, db_index, s_ref, d_ref, rel_rough, reynolds_on, length,
         thrust_t0, thrust_f0, prop_t0, prop_m, mass0, thrust_dir, nozzle_x, omega, spherical, h_ground,
-        dt, n_sub, max_time, atmo_z, atmo_t, atmo_lr, wind_kind, wind_p, wind_h, wind_n, wind_e, chutes0, out):
-    """One flight to touchdown; writes its results (RESULTS order, then the final state) into out."""
+        dt, n_sub, max_time, atmo_z, atmo_t, atmo_lr, wind_kind, wind_p, wind_h, wind_n, wind_e, chutes0, gust_p,
+        turb_on, turb_p, turb_row, out):
+    """One flight to touchdown; writes its results (RESULTS order, then the final state) into out.
+
+    rng: the flight's turbulence stream (numpy Generator; numba draws the same numbers as numpy)."""
     # per-flight tables (column meanings: params.DRAW_COLUMNS)
     f_cd, f_cn, f_cg, f_chute, f_thrust, f_burn, f_dry = d[0], d[1], d[2], d[3], d[4], d[5], d[6]
     ej_delay, w_factor, w_rot, w_add_speed, w_add_from, atmo = d[7], d[8], d[9], d[10], d[11], int(d[12])
+    intensity = d[13]
+    g_on = gust_p[0] != 0.0
+    g_len, g_amp, g_axes = (gust_p[1], gust_p[2], gust_p[3]), (gust_p[4], gust_p[5], gust_p[6]), \
+        (gust_p[7], gust_p[8], gust_p[9])
+    g_t0, g_h0 = gust_p[10], gust_p[11]
+    g_started, g_dist = False, 0.0
+    w20, span, rates = turb_p[0], turb_p[1], turb_p[2] != 0.0
+    noise_scale = math.sqrt(math.pi / dt)
+    tz = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     thrust_t = thrust_t0 * f_burn
     thrust_f = thrust_f0 * (f_thrust / f_burn)
     prop_t = prop_t0 * f_burn
@@ -117,7 +134,6 @@ def fly(y0, r0, axis, rail_length, d, db_values, db_index, s_ref, d_ref, rel_rou
     a_run = b_run = a_asc = b_asc = 0.0
     t_rail = v_rail = t_burn = t_td = math.nan
     lat_prev = lon_prev = t_prev = lat = lon = 0.0
-    frac = 1.0
     clamped_steps = 0
     h_step = dt / n_sub
     while True:
@@ -141,8 +157,20 @@ def fly(y0, r0, axis, rail_length, d, db_values, db_index, s_ref, d_ref, rel_rou
                          wind_e)
         wind_ned = (w_factor * (wn[0] * cr - wn[1] * sr) + w_add[0], w_factor * (wn[0] * sr + wn[1] * cr) + w_add[1],
                     wn[2])
+        # gust and turbulence (as EnvironmentModel.step): advanced once per step with the airspeed
+        v_air = math.sqrt((v_ned[0] - wind_ned[0]) ** 2 + (v_ned[1] - wind_ned[1]) ** 2 + (v_ned[2] - wind_ned[2]) ** 2)
+        gust = gust_value(g_on, g_started, g_dist, g_len, g_amp, g_axes)
+        g_started, g_dist = gust_advance(g_on, g_started, g_dist, t, h_agl, v_air, dt, g_t0, g_h0)
+        turb_v, turb_r = zero, zero
+        if turb_on:
+            n0 = rng.standard_normal() * noise_scale
+            n1 = rng.standard_normal() * noise_scale
+            n2 = rng.standard_normal() * noise_scale
+            n3 = rng.standard_normal() * noise_scale
+            turb_v, turb_r, _, _, tz = von_karman_step(tz, max(h_agl, 0.0), v_air, w20, turb_row, intensity, span,
+                                                       rates, dt, (n0, n1, n2, n3))
         # 3 aero: the coefficient set at the state (lookup at the nominal mass, moments moved to this CG)
-        va = air_velocity(q_bn, v_ned, wind_ned, zero, zero)
+        va = air_velocity(q_bn, v_ned, wind_ned, gust, turb_v)
         speed, alpha, beta = incidence(va)
         mach = speed / a_snd if a_snd > 0 else 0.0
         re = rho * speed * length / mu if mu > 0 else 0.0
@@ -156,7 +184,7 @@ def fly(y0, r0, axis, rail_length, d, db_values, db_index, s_ref, d_ref, rel_rou
         q_dyn = 0.5 * rho * speed * speed
         # 4 recovery
         airspeed = math.sqrt(va[0] * va[0] + va[1] * va[1] + va[2] * va[2])
-        rs, rec = recovery_update(rs, chutes, t, v_ned[2] >= 0.0, flying, thrust, h_agl, airspeed)
+        rs, rec = recovery_update(rs, chutes, t, v_ned[2], flying, thrust, h_agl, airspeed)
         chute = ParachuteLoad(t, rec[0], rec[1], rec[2])
         # the row of step k (as rocket_core.results.RowRecorder and summarize)
         spd = math.sqrt(v_ned[0] * v_ned[0] + v_ned[1] * v_ned[1] + v_ned[2] * v_ned[2])
@@ -179,15 +207,16 @@ def fly(y0, r0, axis, rail_length, d, db_values, db_index, s_ref, d_ref, rel_rou
         for i in range(n_sub):
             ra = on_rail(y, r0t, axt, rail_length)
             ti = t + i * h_step
-            k1, _ = stage_derivative(ti, y, c, chute, rho, wind_ecef, zero, thrust_t, thrust_f, prop_t, prop_m, mk,
+            k1, _ = stage_derivative(ti, y, c, chute, rho, wind_ecef, gust, turb_v, turb_r, thrust_t, thrust_f, prop_t, prop_m, mk,
                                      f_cg, thrust_dir, nozzle_x, omega, spherical, ra, r0t, axt)
             k2, _ = stage_derivative(ti + 0.5 * h_step, rk4_stage(y, k1, 0.5 * h_step), c, chute, rho, wind_ecef,
-                                     zero, thrust_t, thrust_f, prop_t, prop_m, mk, f_cg, thrust_dir, nozzle_x, omega,
+                                     gust, turb_v, turb_r, thrust_t, thrust_f, prop_t, prop_m, mk, f_cg, thrust_dir, nozzle_x, omega,
                                      spherical, ra, r0t, axt)
             k3, _ = stage_derivative(ti + 0.5 * h_step, rk4_stage(y, k2, 0.5 * h_step), c, chute, rho, wind_ecef,
-                                     zero, thrust_t, thrust_f, prop_t, prop_m, mk, f_cg, thrust_dir, nozzle_x, omega,
+                                     gust, turb_v, turb_r, thrust_t, thrust_f, prop_t, prop_m, mk, f_cg, thrust_dir, nozzle_x, omega,
                                      spherical, ra, r0t, axt)
-            k4, _ = stage_derivative(ti + h_step, rk4_stage(y, k3, h_step), c, chute, rho, wind_ecef, zero, thrust_t,
+            k4, _ = stage_derivative(ti + h_step, rk4_stage(y, k3, h_step), c, chute, rho, wind_ecef, gust, turb_v,
+                                     turb_r, thrust_t,
                                      thrust_f, prop_t, prop_m, mk, f_cg, thrust_dir, nozzle_x, omega, spherical, ra,
                                      r0t, axt)
             y = rk4_combine(y, k1, k2, k3, k4, h_step)
@@ -201,7 +230,7 @@ def fly(y0, r0, axis, rail_length, d, db_values, db_index, s_ref, d_ref, rel_rou
         if found[2]:
             t_burn = burn_time
         if found[4]:
-            t_td, frac = vals[2], vals[3]
+            t_td = vals[2]
     if status == OK:
         if not flags[1]:
             status = NO_RAIL_EXIT
@@ -226,15 +255,11 @@ def fly(y0, r0, axis, rail_length, d, db_values, db_index, s_ref, d_ref, rel_rou
         out[N_RESULTS + i] = y[i]
 
 
-@kernel
-def fly_batch(y0, r0, axis, rail_length, draws, db_values, db_index, s_ref, d_ref, rel_rough, reynolds_on, length,
-              thrust_t0, thrust_f0, prop_t0, prop_m, mass0, thrust_dir, nozzle_x, omega, spherical, h_ground, dt,
-              n_sub, max_time, atmo_z, atmo_t, atmo_lr, wind_kind, wind_p, wind_h, wind_n, wind_e, chutes0, out):
-    """Every flight of a batch (leading axis of y0, r0, axis, draws and out), each to its own touchdown."""
+def fly_batch(fly_fn, y0, r0, axis, rail_length, draws, rngs, common, out):
+    """Every flight of a batch (leading axis of y0, r0, axis, draws, rngs and out), each to its own touchdown,
+    with ``fly_fn`` = ``fly`` (plain Python) or ``compiled(fly)``."""
     for i in range(y0.shape[0]):
-        fly(y0[i], r0[i], axis[i], rail_length, draws[i], db_values, db_index, s_ref, d_ref, rel_rough, reynolds_on,
-            length, thrust_t0, thrust_f0, prop_t0, prop_m, mass0, thrust_dir, nozzle_x, omega, spherical, h_ground,
-            dt, n_sub, max_time, atmo_z, atmo_t, atmo_lr, wind_kind, wind_p, wind_h, wind_n, wind_e, chutes0, out[i])
+        fly_fn(y0[i], r0[i], axis[i], rail_length, draws[i], rngs[i], *common, out[i])
 
 
 def empty_results(n: int) -> np.ndarray:

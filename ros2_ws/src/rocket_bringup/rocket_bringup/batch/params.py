@@ -16,9 +16,10 @@ import numpy as np
 from rocket_aero.model import AeroModel
 from rocket_core.config_base import ConfigError
 from rocket_core.jit import compiled
+from rocket_core.rng import stream
 from rocket_dynamics.model import DynamicsModel
 from rocket_env.mil_hdbk_310 import MilHdbk310
-from rocket_env.model import EnvironmentModel
+from rocket_env.model import TURBULENCE_STREAM, EnvironmentModel
 from rocket_recovery.parachute import RecoveryModel
 
 from . import flight
@@ -27,8 +28,9 @@ from . import flight
 DRAW_COLUMNS = ("drag_factor", "normal_force_factor", "cg_factor", "parachute_cd_factor", "thrust_factor",
                 "burn_time_factor", "dry_mass_factor", "ejection_delay_s", "wind_speed_factor",
                 "wind_direction_offset_deg", "added_wind_speed_mps", "added_wind_from_deg", "atmosphere",
-                "elevation_offset_deg", "azimuth_offset_deg")
-NOMINAL = dict(zip(DRAW_COLUMNS, (1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)))
+                "turbulence_intensity_factor", "elevation_offset_deg", "azimuth_offset_deg")
+N_KERNEL_COLUMNS = 14          # the columns the flight kernel reads; the launch angles are applied here
+NOMINAL = dict(zip(DRAW_COLUMNS, (1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0)))
 # atmosphere column: 0 = US76, 1 = the config's MIL-HDBK-310 profile, 2 = hot day, 3 = cold day
 ATMOSPHERES = ("us76", "config_mil_hdbk_310", "hot_day", "cold_day")
 
@@ -41,12 +43,6 @@ def check_supported(cfg):
     """Refuse, naming the field, what the compiled flight loop does not model."""
     e = cfg.environment
     problems = []
-    if e.turbulence.enabled:
-        problems.append("environment.turbulence.enabled = true: turbulence is not in the batch path yet; "
-                        "accepted: false (fly turbulent cases with `rocket-twin fly` or `run`)")
-    if e.gust.enabled:
-        problems.append("environment.gust.enabled = true: the discrete gust is not in the batch path yet; "
-                        "accepted: false")
     if e.sounding_file is not None:
         problems.append(f"environment.sounding_file = {e.sounding_file!r}: soundings are not in the batch path yet; "
                         "accepted: none (use environment.wind.model = table)")
@@ -95,6 +91,17 @@ class BatchModel:
             float(cfg.mission.max_time_s), az, at, alr, int(wk),
             np.array([ws, wf, wh, wa, wz], float), np.asarray(hs, float), np.asarray(ns, float),
             np.asarray(es, float), np.asarray(rec.kernel_rows(), float))
+        on, lengths, amps, axes, t0, h0 = env.gust.kernel_params()
+        gust_p = np.array((1.0 if on else 0.0,) + lengths + amps + axes + (t0, h0), float)
+        if env.turb is not None:
+            w20, row, _, span, rates, _ = env.turb.kernel_params()
+            turb = (True, np.array([w20, span, 1.0 if rates else 0.0]), np.asarray(row, float))
+            self.turbulence_intensity = float(cfg.environment.turbulence.intensity_factor)
+        else:
+            turb = (False, np.zeros(3), np.zeros(12))
+            self.turbulence_intensity = 1.0
+        self.turbulent = turb[0]
+        self.common = self.common + (gust_p,) + turb
         self.rail_length = float(dyn.rail.length)
 
     def nominal_draws(self, n: int = 1) -> dict:
@@ -117,26 +124,33 @@ class BatchModel:
             else:
                 rail, y = self.dynamics.launch(la.elevation_deg + de, (la.azimuth_deg + da) % 360.0)
             y0[i], r0[i], axis[i] = y, rail.r0, rail.axis
-        d = np.stack([cols[k] for k in DRAW_COLUMNS[:13]], axis=1)
+        d = np.stack([cols[k] for k in DRAW_COLUMNS[:N_KERNEL_COLUMNS]], axis=1)
         d[:, 4] *= np.asarray(draws.get("total_impulse_factor", np.ones(n)), float)
+        d[:, 13] *= self.turbulence_intensity          # the draw multiplies the config's intensity
         bad = ~np.isin(d[:, 12], np.arange(len(ATMOSPHERES)))
         if bad.any():
             raise ConfigError(f"atmosphere draw {d[bad, 12][0]!r}: accepted codes 0..{len(ATMOSPHERES) - 1} "
                               f"({', '.join(ATMOSPHERES)})")
         return y0, r0, axis, d
 
-    def run(self, draws: dict, python: bool = False) -> np.ndarray:
-        """Fly a batch; returns one row per flight (flight.RESULTS, then the final 13-state)."""
+    def run(self, draws: dict, python: bool = False, turbulence_seeds=None) -> np.ndarray:
+        """Fly a batch; returns one row per flight (flight.RESULTS, then the final 13-state).
+
+        turbulence_seeds: per flight, the seed of its turbulence stream (default: mission.seed, the
+        stream the other runners draw from)."""
         y0, r0, axis, d = self.kernel_inputs(draws)
-        out = flight.empty_results(len(y0))
-        fn = flight.fly_batch if python else compiled_batch()
-        fn(y0, r0, axis, self.rail_length, d, *self.common, out)
+        n = len(y0)
+        seeds = np.full(n, self.cfg.mission.seed, dtype=np.int64) if turbulence_seeds is None else turbulence_seeds
+        rngs = [stream(int(s), TURBULENCE_STREAM) for s in seeds]
+        out = flight.empty_results(n)
+        flight.fly_batch(flight.fly if python else compiled_batch(), y0, r0, axis, self.rail_length, d, rngs,
+                         self.common, out)
         return out
 
 
 def compiled_batch():
-    """The compiled batch flight (numba, cached on disk; the first call in a fresh cache compiles)."""
-    return compiled(flight.fly_batch)
+    """The compiled flight (numba, cached on disk; the first call in a fresh cache compiles)."""
+    return compiled(flight.fly)
 
 
 def warm_up(model: "BatchModel") -> float:

@@ -10,6 +10,7 @@ with an error naming the silent node and topic when no input arrives for
 """
 from __future__ import annotations
 
+import importlib
 import os
 import sys
 import time
@@ -22,7 +23,7 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rocket_msgs.msg import RunStatus, StepAck
 
 from rocket_core.config import ConfigError, load_config
-from rocket_core.schedule import TOPICS, producer_of, subscribers_of
+from rocket_core.schedule import TOPICS, inputs_of, outputs_of, producer_of, subscribers_of
 
 from . import conversions as cv
 from .qos import topic_profile
@@ -36,6 +37,12 @@ def load_node_config(node: Node):
     node.declare_parameter("config_file", "", ParameterDescriptor(description="mission YAML file"))
     path = node.get_parameter("config_file").value
     return load_config(path)
+
+
+def msg_class(type_name: str):
+    """The message class of a ROS type name such as 'rocket_msgs/msg/RocketState'."""
+    pkg, _, name = type_name.split("/")
+    return getattr(importlib.import_module(f"{pkg}.msg"), name)
 
 
 def wait_matched(pubs: dict, counts: dict) -> list:
@@ -53,15 +60,14 @@ class Participant(Node):
     Parameters
     ----------
     participant : str
-        Name in the schedule (also the node name).
-    inputs : dict
-        Topic key -> message class; all must be present for a step.
-    outputs : dict
-        Topic key -> message class.
+        Name in the schedule (also the node name). Its subscriptions (every one must be in for a
+        step) and publications are its stages' inputs and outputs in ``rocket_core.schedule.STAGES``.
     """
 
-    def __init__(self, participant: str, inputs: dict, outputs: dict):
+    def __init__(self, participant: str):
         super().__init__(participant)
+        inputs = {k: msg_class(TOPICS[k].type) for k in inputs_of(participant)}
+        outputs = {k: msg_class(TOPICS[k].type) for k in outputs_of(participant)}
         self.participant = participant
         self.exit_code = None
         self.cfg = load_node_config(self)
