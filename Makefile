@@ -39,5 +39,8 @@ test-fast: $(BUILD)
 bench: $(BUILD)
 	$(RUNSH) && python bench/bench_runtime.py
 
+bench-mc: $(BUILD)
+	$(RUNSH) && python bench/bench_monte_carlo.py --flights 100 1000 --rocketpy-loop 100 --rocketpy-mc 20
+
 clean:
 	rm -rf $(WS)/build $(WS)/install $(WS)/log

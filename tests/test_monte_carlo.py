@@ -285,3 +285,30 @@ def test_variable_defaults_are_table_6():
         "parachute_cd_factor": (1.0, 0.1), "thrust_factor": (1.0, 0.0011), "elevation_offset_deg": (0.0, 1.0),
         "azimuth_offset_deg": (0.0, 1.0)}
     assert all(isinstance(x, VariableCfg) and x.distribution == "normal" for x in v.values())
+
+
+def test_kept_traces_are_the_flights_own_history(apogee_cfg, tmp_path):
+    import matplotlib.image as mpimg
+    import pyarrow.parquet as pq
+    from rocket_bringup.batch.report import write_outputs
+    run = engine.run_monte_carlo(apogee_cfg, flights=10, workers=0, batch_size=2, keep_traces=3, progress=False)
+    assert sorted(run.traces) == [0, 1, 2]
+    write_outputs(run, apogee_cfg, tmp_path)
+    t = pq.read_table(tmp_path / "traces.parquet").to_pydict()
+    for i in range(3):
+        rows = [j for j, f in enumerate(t["flight"]) if f == i]
+        assert len(rows) == run.results["steps"][i]                     # one row per exchange step
+        assert max(t["height_agl_m"][j] for j in rows) == run.results["apogee_m"][i]
+        assert max(t["speed_mps"][j] for j in rows) == run.results["max_speed_mps"][i]
+    assert mpimg.imread(tmp_path / "trajectories.png").ndim == 3
+
+
+def test_until_stops_at_the_first_batch_where_the_confidence_half_widths_are_met(rigid_cfg):
+    run = engine.run_monte_carlo(rigid_cfg, flights=400, workers=0, batch_size=16, until=0.05, progress=False)
+    assert run.stopped_by_rule and run.n % 16 == 0 and engine.MIN_FLIGHTS_FOR_RULE <= run.n < 400
+    ok = run.results["status"] == OK
+    rng = engine.touchdown_range(run.results, rigid_cfg)
+    assert max(engine.half_widths(run.results["apogee_m"][ok], rng[ok])) <= 0.05
+    prev = slice(0, run.n - 16)                                   # one batch fewer did not meet it
+    if run.n - 16 >= engine.MIN_FLIGHTS_FOR_RULE:
+        assert max(engine.half_widths(run.results["apogee_m"][prev], rng[prev])) > 0.05

@@ -89,34 +89,22 @@ def _navigation(cfg, args, models) -> int:
     return 0
 
 
-def _positive_int(text):
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r}: accepted an integer >= 1") from None
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"{v}: accepted an integer >= 1")
-    return v
+def _number(kind, ok, accepted):
+    """An argparse type: kind(text) that satisfies ok, else a message saying what is accepted."""
+    def parse(text):
+        try:
+            v = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r}: accepted {accepted}") from None
+        if not ok(v):
+            raise argparse.ArgumentTypeError(f"{v}: accepted {accepted}")
+        return v
+    return parse
 
 
-def _non_negative_int(text):
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r}: accepted an integer >= 0") from None
-    if v < 0:
-        raise argparse.ArgumentTypeError(f"{v}: accepted an integer >= 0 (0: in this process, no Dask)")
-    return v
-
-
-def _fraction(text):
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r}: accepted a number in (0, 1), e.g. 0.001") from None
-    if not 0.0 < v < 1.0:
-        raise argparse.ArgumentTypeError(f"{v}: accepted a number in (0, 1), e.g. 0.001")
-    return v
+_positive_int = _number(int, lambda v: v >= 1, "an integer >= 1")
+_non_negative_int = _number(int, lambda v: v >= 0, "an integer >= 0 (--workers 0: in this process, no Dask)")
+_fraction = _number(float, lambda v: 0.0 < v < 1.0, "a number in (0, 1), e.g. 0.001")
 
 
 def _monte_carlo(cfg, args, models) -> int:
@@ -131,7 +119,8 @@ def _monte_carlo(cfg, args, models) -> int:
         return 2
     run = engine.run_monte_carlo(cfg, flights=args.flights, sampler=args.sampler, workers=args.workers,
                                  scheduler=args.scheduler, seed=args.seed, until=args.until,
-                                 batch_size=args.batch_size, progress=not args.no_progress)
+                                 batch_size=args.batch_size, progress=not args.no_progress,
+                                 keep_traces=args.keep_traces)
     out = Path(args.runs_dir or cfg.recorder.output_dir) / (args.name or cfg.mission.name + "_mc")
     stats = write_outputs(run, cfg, out)
     print(format_statistics(stats, f"Monte Carlo ({run.n} flights) -> {out}"))
@@ -169,6 +158,8 @@ def main(argv=None) -> int:
     p.add_argument("--batch-size", type=_positive_int, default=None, help="flights per task (default 64)")
     p.add_argument("--name", default=None, help="run folder name (default: <mission.name>_mc)")
     p.add_argument("--runs-dir", default=None)
+    p.add_argument("--keep-traces", type=_non_negative_int, default=0, metavar="K",
+                   help="keep the per-step history of the first K flights (traces.parquet, trajectories.png)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p = sub.add_parser("summary")
     p.add_argument("mcap", type=Path)

@@ -15,7 +15,7 @@ from mcap.reader import make_reader
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
-from .recorder_node import msg_class
+from rocket_core.ros.participant import msg_class
 
 
 def _qos(meta: dict) -> QoSProfile:
@@ -27,7 +27,7 @@ def _qos(meta: dict) -> QoSProfile:
                       durability=DurabilityPolicy.TRANSIENT_LOCAL if durable else DurabilityPolicy.VOLATILE)
 
 
-def replay(path: Path, rate: float = 1.0, wait_subscribers_s: float = 2.0) -> int:
+def replay(path: Path, rate: float = 1.0, wait_subscribers_s: float = 5.0) -> int:
     """Republish `path`; returns the number of messages published."""
     rclpy.init()
     node = Node("replay")
@@ -40,7 +40,12 @@ def replay(path: Path, rate: float = 1.0, wait_subscribers_s: float = 2.0) -> in
             for cid, ch in summary.channels.items():
                 schema = summary.schemas[ch.schema_id]
                 pubs[cid] = node.create_publisher(msg_class(schema.name), ch.topic, _qos(ch.metadata))
-            time.sleep(wait_subscribers_s)      # let discovery match the subscribers
+            # let discovery match the subscribers: until the first one matches (then a moment for the
+            # others), at most wait_subscribers_s
+            t_end = time.monotonic() + wait_subscribers_s
+            while time.monotonic() < t_end and not any(p.get_subscription_count() for p in pubs.values()):
+                time.sleep(0.05)
+            time.sleep(min(0.5, max(t_end - time.monotonic(), 0.0)))
             t_wall0 = time.monotonic()
             t_log0 = None
             for _, channel, message in reader.iter_messages(log_time_order=True):

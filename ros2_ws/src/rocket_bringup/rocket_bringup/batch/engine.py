@@ -45,11 +45,18 @@ def register_model(cfg, model: BatchModel):
     _MODELS[_key(cfg)] = model
 
 
-def fly_flights(cfg, named: dict, n: int) -> np.ndarray:
-    """Fly n flights with the given named draws (a task: runs on a worker)."""
+def fly_flights(cfg, named: dict, n: int, start: int = 0, keep_traces: int = 0):
+    """Fly n flights (run indices start..start+n-1) with the given named draws (a task: runs on a worker).
+
+    Returns the result rows, or (rows, {flight index: trace}) when some of them are among the first
+    keep_traces flights of the run."""
     m = _model(cfg)
     seeds = named.get("turbulence_seed")
-    return m.run(dispersion.kernel_draws(named, n, _flatten_nominal(m)), turbulence_seeds=seeds)
+    draws = dispersion.kernel_draws(named, n, _flatten_nominal(m))
+    if start >= keep_traces:
+        return m.run(draws, turbulence_seeds=seeds)
+    out, traces = m.run(draws, turbulence_seeds=seeds, keep=[start + j < keep_traces for j in range(n)])
+    return out, {start + j: tr for j, tr in enumerate(traces) if tr is not None}
 
 
 @dataclass
@@ -66,6 +73,7 @@ class MonteCarloRun:
     stopped_by_rule: bool = False
     workers: int = 0
     meta: dict = field(default_factory=dict)
+    traces: dict = field(default_factory=dict)      # flight index -> (steps x flight.TRACE), --keep-traces
 
     @property
     def n(self) -> int:
@@ -99,7 +107,7 @@ def touchdown_range(results: dict, cfg) -> np.ndarray:
 
 def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None, workers: int | None = None,
                     scheduler: str | None = None, seed: int | None = None, until: float | None = None,
-                    batch_size: int | None = None, progress: bool = True) -> MonteCarloRun:
+                    batch_size: int | None = None, progress: bool = True, keep_traces: int = 0) -> MonteCarloRun:
     """Fly a dispersed Monte Carlo run of a mission; see the module docstring."""
     disp = cfg.dispersion
     if sampler is not None:
@@ -123,7 +131,14 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
         return {k: v[s:s + bs] for k, v in named_all.items()}
 
     outs: dict = {}
+    traces: dict = {}
     stopped = False
+
+    def take(s, result):
+        if isinstance(result, tuple):
+            result, tr = result
+            traces.update(tr)
+        outs[s] = result
     bar = None
     if progress:
         from tqdm import tqdm
@@ -149,7 +164,7 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
     n_workers = 0
     if workers == 0 and scheduler is None:
         for s in starts:
-            outs[s] = fly_flights(cfg, named_of(s), min(bs, n_total - s))
+            take(s, fly_flights(cfg, named_of(s), min(bs, n_total - s), s, keep_traces))
             if bar is not None:
                 bar.update(len(outs[s]))
             if rule_met():
@@ -175,7 +190,7 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
 
             def submit_next():
                 s = queue.pop(0)
-                f = client.submit(fly_flights, cfg_f, named_of(s), min(bs, n_total - s), pure=False)
+                f = client.submit(fly_flights, cfg_f, named_of(s), min(bs, n_total - s), s, keep_traces, pure=False)
                 futures[f] = s
 
             for _ in range(min(in_flight, len(queue))):
@@ -183,7 +198,7 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
             ac = as_completed(list(futures))
             for f in ac:
                 s = futures.pop(f)
-                outs[s] = f.result()
+                take(s, f.result())
                 if bar is not None:
                     bar.update(len(outs[s]))
                 if rule_met():
@@ -208,7 +223,7 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
         inputs["turbulence_seed"] = named_all["turbulence_seed"][:n]
     return MonteCarloRun(inputs=inputs, results=results_table(out), final_state=out[:, -13:], seed=seed,
                          sampler=disp.sampler, wall_s=time.perf_counter() - t0, warm_up_s=t_warm,
-                         stopped_by_rule=stopped, workers=n_workers,
+                         stopped_by_rule=stopped, workers=n_workers, traces={i: t for i, t in traces.items() if i < n},
                          meta={"flights_requested": n_total, "batch_size": bs,
                                "variables": {k: disp.variables[k].model_dump(exclude_none=True)
                                              for k in dispersion.dispersed_names(disp)}})

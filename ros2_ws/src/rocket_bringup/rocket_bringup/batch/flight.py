@@ -61,6 +61,9 @@ RESULTS = ("status", "apogee_m", "apogee_time_s", "max_speed_mps", "max_mach", "
            "touchdown_latitude_deg", "touchdown_longitude_deg", "steps", "mach_clamped_steps")
 N_RESULTS = len(RESULTS)
 N_FINAL = 13                 # the final 13-float state follows the results
+# per-step history of a kept flight (--keep-traces)
+TRACE = ("t_s", "latitude_deg", "longitude_deg", "height_agl_m", "speed_mps", "mach", "dynamic_pressure_pa",
+         "alpha_deg", "beta_deg")
 
 
 @kernel
@@ -91,10 +94,12 @@ def stage_derivative(t, y, coeffs, chute, rho, wind_ecef, gust, turb_v, turb_r, 
 def fly(y0, r0, axis, rail_length, d, rng, db_values, db_index, s_ref, d_ref, rel_rough, reynolds_on, length,
         thrust_t0, thrust_f0, prop_t0, prop_m, mass0, thrust_dir, nozzle_x, omega, spherical, h_ground,
         dt, n_sub, max_time, atmo_z, atmo_t, atmo_lr, wind_kind, wind_p, wind_h, wind_n, wind_e, chutes0, gust_p,
-        turb_on, turb_p, turb_row, out):
+        turb_on, turb_p, turb_row, trace, out):
     """One flight to touchdown; writes its results (RESULTS order, then the final state) into out.
 
-    rng: the flight's turbulence stream (numpy Generator; numba draws the same numbers as numpy)."""
+    rng: the flight's turbulence stream (numpy Generator; numba draws the same numbers as numpy).
+    trace: (rows, TRACE columns) to keep this flight's per-step history in, or one row (kept: none)."""
+    keep = trace.shape[0] > 1
     # per-flight tables (column meanings: params.DRAW_COLUMNS)
     f_cd, f_cn, f_cg, f_chute, f_thrust, f_burn, f_dry = d[0], d[1], d[2], d[3], d[4], d[5], d[6]
     ej_delay, w_factor, w_rot, w_add_speed, w_add_from, atmo = d[7], d[8], d[9], d[10], d[11], int(d[12])
@@ -196,6 +201,10 @@ def fly(y0, r0, axis, rail_length, d, rng, db_values, db_index, s_ref, d_ref, re
             b_run = max(b_run, abs(beta))
         if h_agl > h_max:
             h_max, t_hmax, a_asc, b_asc = h_agl, t, a_run, b_run
+        if keep and step < trace.shape[0]:
+            trace[step, 0], trace[step, 1], trace[step, 2], trace[step, 3] = t, math.degrees(lat), math.degrees(lon), h_agl
+            trace[step, 4], trace[step, 5], trace[step, 6] = spd, mach, q_dyn
+            trace[step, 7], trace[step, 8] = math.degrees(alpha), math.degrees(beta)
         if landed or t >= max_time - 1e-9:
             break
         if not (math.isfinite(y[0]) and math.isfinite(y[3]) and math.isfinite(y[10])):
@@ -255,11 +264,13 @@ def fly(y0, r0, axis, rail_length, d, rng, db_values, db_index, s_ref, d_ref, re
         out[N_RESULTS + i] = y[i]
 
 
-def fly_batch(fly_fn, y0, r0, axis, rail_length, draws, rngs, common, out):
+def fly_batch(fly_fn, y0, r0, axis, rail_length, draws, rngs, common, out, traces=None):
     """Every flight of a batch (leading axis of y0, r0, axis, draws, rngs and out), each to its own touchdown,
-    with ``fly_fn`` = ``fly`` (plain Python) or ``compiled(fly)``."""
+    with ``fly_fn`` = ``fly`` (plain Python) or ``compiled(fly)``; traces: per flight a trace array or None."""
+    none = np.zeros((1, len(TRACE)))
     for i in range(y0.shape[0]):
-        fly_fn(y0[i], r0[i], axis[i], rail_length, draws[i], rngs[i], *common, out[i])
+        tr = traces[i] if traces is not None and traces[i] is not None else none
+        fly_fn(y0[i], r0[i], axis[i], rail_length, draws[i], rngs[i], *common, tr, out[i])
 
 
 def empty_results(n: int) -> np.ndarray:

@@ -133,19 +133,25 @@ class BatchModel:
                               f"({', '.join(ATMOSPHERES)})")
         return y0, r0, axis, d
 
-    def run(self, draws: dict, python: bool = False, turbulence_seeds=None) -> np.ndarray:
+    def run(self, draws: dict, python: bool = False, turbulence_seeds=None, keep=None) -> np.ndarray:
         """Fly a batch; returns one row per flight (flight.RESULTS, then the final 13-state).
 
         turbulence_seeds: per flight, the seed of its turbulence stream (default: mission.seed, the
-        stream the other runners draw from)."""
+        stream the other runners draw from). keep: per flight True to keep its per-step history, then
+        returned as (rows, traces) with traces[i] an array (steps x flight.TRACE) or None."""
         y0, r0, axis, d = self.kernel_inputs(draws)
         n = len(y0)
         seeds = np.full(n, self.cfg.mission.seed, dtype=np.int64) if turbulence_seeds is None else turbulence_seeds
         rngs = [stream(int(s), TURBULENCE_STREAM) for s in seeds]
         out = flight.empty_results(n)
+        rows = int(round(self.cfg.mission.max_time_s / self.cfg.mission.exchange_step_s)) + 2
+        traces = None if keep is None else [np.full((rows, len(flight.TRACE)), np.nan) if k else None for k in keep]
         flight.fly_batch(flight.fly if python else compiled_batch(), y0, r0, axis, self.rail_length, d, rngs,
-                         self.common, out)
-        return out
+                         self.common, out, traces)
+        if keep is None:
+            return out
+        steps = out[:, flight.RESULTS.index("steps")]
+        return out, [tr[:int(k)] if tr is not None else None for tr, k in zip(traces, steps)]
 
 
 def compiled_batch():

@@ -186,7 +186,7 @@ def write_plots(run: MonteCarloRun, cfg, folder: Path, stats: dict):
     ok = run.results["status"] == 0
     e, n = local_en(run, cfg)
     fig, ax = plt.subplots(figsize=(7, 7))
-    ax.scatter(e[ok], n[ok], s=6, alpha=0.6, label=f"touchdown ({ok.sum()} flights)")
+    ax.scatter(e[ok], n[ok], s=6, alpha=0.5, color="0.45", label=f"touchdown ({ok.sum()} flights)")
     ax.plot([0], [0], "k^", label="launch site")
     if "touchdown_cov_en_m2" in stats:
         for k in SIGMAS:
@@ -250,4 +250,34 @@ def write_outputs(run: MonteCarloRun, cfg, folder) -> dict:
     (folder / "summary.txt").write_text(text + "\n")
     write_geo(run, cfg, folder, stats)
     write_plots(run, cfg, folder, stats)
+    if run.traces:
+        write_traces(run, folder)
     return stats
+
+
+def write_traces(run: MonteCarloRun, folder: Path):
+    """traces.parquet (one row per kept flight and step) and trajectories.png."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+    from .flight import TRACE
+    ids = sorted(run.traces)
+    cols = {"flight": np.concatenate([np.full(len(run.traces[i]), i) for i in ids])}
+    for j, name in enumerate(TRACE):
+        cols[name] = np.concatenate([run.traces[i][:, j] for i in ids])
+    pq.write_table(pa.table(cols), folder / "traces.parquet")
+    fig, axs = plt.subplots(1, 3, figsize=(15, 4))
+    for i in ids:
+        tr = run.traces[i]
+        axs[0].plot(tr[:, 0], tr[:, 3], lw=0.8)
+        axs[1].plot(tr[:, 0], tr[:, 4], lw=0.8)
+        axs[2].plot(tr[:, 0], tr[:, 7], lw=0.8)
+    for a, lab in zip(axs, ("height above the site [m]", "speed [m/s]", "angle of attack [deg]")):
+        a.set_xlabel("time [s]")
+        a.set_ylabel(lab)
+        a.grid(True, alpha=0.4)
+    fig.suptitle(f"{len(ids)} kept flights (--keep-traces)")
+    fig.savefig(folder / "trajectories.png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
