@@ -20,6 +20,8 @@ def default_cfg():
 
 @pytest.fixture(scope="session")
 def nominal_inprocess(default_cfg):
-    """The default mission flown once in process (lockstep, with the sensors), shared by the tests."""
+    """The default mission flown once in process (lockstep), shared by the tests. Without the virtual
+    sensors and navigation: they do not act on the trajectory (the graph, which runs them, is compared
+    against this flight to 1e-9) and cost three quarters of the run."""
     from rocket_bringup.inprocess import run_inprocess
-    return run_inprocess(default_cfg)
+    return run_inprocess(default_cfg, sensors=False)

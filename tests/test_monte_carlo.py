@@ -86,13 +86,11 @@ def run64(rigid_cfg):
 def test_flight_i_is_the_same_alone_in_any_batch_and_on_any_number_of_workers(rigid_cfg, run64):
     ref = run64
     runs = {"batches of 7": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=0, batch_size=7, progress=False),
-            "batches of 1 (first 8)": None,
+            "batches of 1": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=0, batch_size=1, progress=False),
             "1 Dask worker": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=1, batch_size=7, progress=False),
             "2 Dask workers": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=2, batch_size=7,
                                                      progress=False)}
     for name, run in runs.items():
-        if run is None:
-            continue
         assert run.n == N64, name
         for k, v in ref.inputs.items():
             assert np.array_equal(run.inputs[k], v), (name, k)
