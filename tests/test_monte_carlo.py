@@ -310,3 +310,34 @@ def test_until_stops_at_the_first_batch_where_the_confidence_half_widths_are_met
     prev = slice(0, run.n - 16)                                   # one batch fewer did not meet it
     if run.n - 16 >= engine.MIN_FLIGHTS_FOR_RULE:
         assert max(engine.half_widths(run.results["apogee_m"][prev], rng[prev])) > 0.05
+
+
+def test_an_existing_dask_cluster_flies_the_same_flights(rigid_cfg, run64):
+    """--scheduler: a scheduler and two single-threaded worker processes started as a user would."""
+    import socket
+    import time
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    addr = f"tcp://127.0.0.1:{port}"
+    dask = [sys.executable, "-m", "distributed.cli.dask_scheduler"]
+    sched = subprocess.Popen(dask + ["--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    work = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", addr, "--nthreads", "1",
+                             "--nworkers", "2", "--no-dashboard"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        from dask.distributed import Client
+        with Client(addr, timeout=60) as c:
+            c.wait_for_workers(2, timeout=60)
+        run = engine.run_monte_carlo(rigid_cfg, flights=N64, scheduler=addr, batch_size=16, progress=False)
+        assert run.workers == 2
+        for k in RESULTS:
+            np.testing.assert_allclose(run.results[k], run64.results[k], rtol=1e-9, atol=0, err_msg=k)
+    finally:
+        for p in (work, sched):
+            p.terminate()
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+        time.sleep(0.5)
