@@ -195,3 +195,19 @@ sensors:                         # parts and sources of every value: rocket_virt
 
 recorder:
   output_dir: runs
+
+dispersion:                      # Monte Carlo (rocket-twin mc / make mc): the paper's Table 6, applied as Table 3
+  sampler: mc                    # mc | lhs | sobol (scipy.stats.qmc)
+  flights: 1000                  # --flights overrides
+  batch_size: 64                 # flights per Dask task
+  variables:                     # this mapping replaces the default set as a whole
+    drag_factor: {distribution: normal, mean: 1.0, sigma: 0.004}            # multiplication
+    normal_force_factor: {distribution: normal, mean: 1.0, sigma: 0.0315}   # Table 6 "lift coefficient"
+    cg_factor: {distribution: normal, mean: 1.0, sigma: 0.00612}
+    parachute_cd_factor: {distribution: normal, mean: 1.0, sigma: 0.1}
+    thrust_factor: {distribution: normal, mean: 1.0, sigma: 0.0011}
+    elevation_offset_deg: {distribution: normal, mean: 0.0, sigma: 1.0}     # addition
+    azimuth_offset_deg: {distribution: normal, mean: 0.0, sigma: 1.0}
+    # beyond the paper, e.g.: dry_mass_factor, total_impulse_factor, burn_time_factor, ejection_delay_s,
+    # wind_speed_factor, wind_direction_offset_deg, added_wind_speed_mps, added_wind_from_deg,
+    # atmosphere: {distribution: choice, values: [us76, hot_day, cold_day]}, turbulence_intensity_factor
