@@ -341,3 +341,16 @@ def test_an_existing_dask_cluster_flies_the_same_flights(rigid_cfg, run64):
             except subprocess.TimeoutExpired:
                 p.kill()
         time.sleep(0.5)
+
+
+def test_failed_flights_are_kept_with_their_reason(rigid_cfg):
+    from rocket_bringup.batch.flight import MACH_CLAMPED, NO_RAIL_EXIT, NON_FINITE, STATUS
+    m = BatchModel(rigid_cfg)
+    d = m.nominal_draws(4)
+    d["thrust_factor"] = np.array([1.0, 0.01, 2.0, 1.0])        # nominal; below weight; past Mach 2.6
+    d["drag_factor"] = np.array([1.0, 1.0, 1.0, np.nan])        # a non-finite coefficient
+    res = results_table(m.run(d))
+    assert list(res["status"]) == [OK, NO_RAIL_EXIT, MACH_CLAMPED, NON_FINITE], [STATUS[s] for s in res["status"]]
+    assert res["max_mach"][2] > 2.6 and res["mach_clamped_steps"][2] > 0     # the tables end at Mach 2.6
+    assert math.isnan(res["rail_exit_time_s"][1]) and res["apogee_m"][1] < 1.0
+    assert res["apogee_m"][0] == pytest.approx(8854.75, abs=0.01)              # its neighbours did not matter

@@ -155,7 +155,8 @@ def main(argv=None) -> int:
     p.add_argument("--seed", type=int, default=None, help="default: dispersion.seed, else mission.seed")
     p.add_argument("--until", type=_fraction, default=None, metavar="REL",
                    help="stop once the 95 %% half-widths of mean apogee and mean range are below REL x the mean")
-    p.add_argument("--batch-size", type=_positive_int, default=None, help="flights per task (default 64)")
+    p.add_argument("--batch-size", type=_positive_int, default=None,
+                   help="flights per task (default: at most dispersion.batch_size, at least 4 tasks per worker)")
     p.add_argument("--name", default=None, help="run folder name (default: <mission.name>_mc)")
     p.add_argument("--runs-dir", default=None)
     p.add_argument("--keep-traces", type=_non_negative_int, default=0, metavar="K",

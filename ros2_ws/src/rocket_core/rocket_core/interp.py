@@ -66,8 +66,9 @@ def search_in(v, off, n, x) -> int:
 
 @kernel
 def bracket_in(v, off, n, x):
-    """``bracket`` on the axis v[off:off + n] without slicing it."""
-    if x <= v[off]:
+    """``bracket`` on the axis v[off:off + n] without slicing it (NaN: the first interval, so that compiled
+    code never indexes past the axis)."""
+    if not x > v[off]:
         return 0, 0.0, x < v[off]
     if x >= v[off + n - 1]:
         return n - 2, 1.0, x > v[off + n - 1]

@@ -41,7 +41,7 @@ class _Profile:
 def profile_at(hs, ns, es, h) -> tuple:
     """Wind NED of a piecewise-linear north/east profile against height, held beyond its ends."""
     n = len(hs)
-    if h <= hs[0]:
+    if not h > hs[0]:                 # also NaN: compiled code must not index past the table
         return (ns[0], es[0], 0.0)
     if h >= hs[n - 1]:
         return (ns[n - 1], es[n - 1], 0.0)

@@ -115,7 +115,11 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
     n_total = int(flights if flights is not None else disp.flights)
     if n_total < 1:
         raise ValueError(f"--flights {n_total}: accepted an integer >= 1")
-    bs = int(batch_size or disp.batch_size)
+    if batch_size:
+        bs = int(batch_size)
+    else:   # at most dispersion.batch_size, and at least 4 tasks per worker so that the workers finish together
+        w = workers if workers else (os.cpu_count() or 1)
+        bs = max(1, min(disp.batch_size, math.ceil(n_total / (4 * w))))
     seed = int(seed if seed is not None else (disp.seed if disp.seed is not None else cfg.mission.seed))
     cfg = cfg.model_copy(update={"dispersion": disp})
     model = _model(cfg)
