@@ -6,7 +6,8 @@
 The twin: warm-up (numba compile into an empty cache, and the load from the disk cache, each
 in a fresh process), one nominal flight to touchdown after warm-up (median of 3), and the
 Monte Carlo of the default mission (Table 6) on a Dask LocalCluster for each --flights, wall
-time from the first draw to the last result (cluster start included). RocketPy (its own
+time from the first draw to the last result; the one-off cluster start (workers up, imports,
+model built, kernel loaded from the cache) is reported on its own, with the rate it gives. RocketPy (its own
 venv, .venv-bench from requirements/bench.txt, made on first use): the same vehicle exported
 from the twin's models (bench/rocketpy_side.py), one Flight (median of 3), a plain loop of
 Flights with Table 6 drawn, and its MonteCarlo class. Results: bench/results/monte_carlo.json.
@@ -139,8 +140,11 @@ def main():
     for n in args.flights:
         run = engine.run_monte_carlo(cfg, flights=n, workers=args.workers, progress=False)
         ok = run.results["status"] == 0
+        start = run.meta["cluster_start_s"]
         twin["monte_carlo"][str(n)] = {"flights": n, "workers": run.workers, "wall_s": run.wall_s,
-                                       "flights_per_s": n / run.wall_s, "ok": int(ok.sum()),
+                                       "flights_per_s": n / run.wall_s, "cluster_start_s": start,
+                                       "flights_per_s_with_cluster_start": n / (run.wall_s + start),
+                                       "ok": int(ok.sum()),
                                        "apogee_mean_m": float(run.results["apogee_m"][ok].mean()),
                                        "apogee_std_m": float(run.results["apogee_m"][ok].std(ddof=1))}
     result["twin"] = twin

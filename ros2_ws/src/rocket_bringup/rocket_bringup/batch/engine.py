@@ -80,6 +80,11 @@ class MonteCarloRun:
         return len(self.results["status"])
 
 
+def _prepare(cfg) -> float:
+    """On a worker: build the mission's model and load the compiled kernel (returns the seconds)."""
+    return warm_up(_model(cfg))
+
+
 def _flatten_nominal(m: BatchModel) -> dict:
     return {k: float(v[0]) for k, v in m.nominal_draws(1).items()}
 
@@ -166,6 +171,7 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
         return max(hw) <= until
 
     n_workers = 0
+    start_s = 0.0
     if workers == 0 and scheduler is None:
         for s in starts:
             take(s, fly_flights(cfg, named_of(s), min(bs, n_total - s), s, keep_traces))
@@ -176,6 +182,7 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
                 break
     else:
         from dask.distributed import Client, LocalCluster, as_completed
+        t_start = time.perf_counter()
         cluster = None
         if scheduler is None:
             n_workers = workers or os.cpu_count() or 1
@@ -188,6 +195,9 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
             n_workers = len(client.scheduler_info().get("workers", {}))
         try:
             cfg_f = client.scatter(cfg, broadcast=True)
+            client.run(_prepare, cfg)            # every worker imports, builds and loads the kernel now
+            start_s = time.perf_counter() - t_start
+            t0 += start_s                         # the one-off start is reported on its own, as the warm-up
             in_flight = max(2, 2 * max(n_workers, 1)) if until is not None else len(starts)
             queue = list(starts)
             futures = {}
@@ -228,6 +238,6 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
     return MonteCarloRun(inputs=inputs, results=results_table(out), final_state=out[:, -13:], seed=seed,
                          sampler=disp.sampler, wall_s=time.perf_counter() - t0, warm_up_s=t_warm,
                          stopped_by_rule=stopped, workers=n_workers, traces={i: t for i, t in traces.items() if i < n},
-                         meta={"flights_requested": n_total, "batch_size": bs,
+                         meta={"flights_requested": n_total, "batch_size": bs, "cluster_start_s": start_s,
                                "variables": {k: disp.variables[k].model_dump(exclude_none=True)
                                              for k in dispersion.dispersed_names(disp)}})

@@ -83,6 +83,7 @@ def statistics(run: MonteCarloRun, cfg) -> dict:
            "failed": {STATUS[int(s)]: int((r["status"] == s).sum()) for s in np.unique(r["status"]) if s != 0},
            "sampler": run.sampler, "seed": run.seed, "wall_s": run.wall_s, "warm_up_s": run.warm_up_s,
            "flights_per_s": run.n / run.wall_s if run.wall_s > 0 else math.nan, "workers": run.workers,
+           "cluster_start_s": run.meta.get("cluster_start_s", 0.0),
            "stopped_by_rule": run.stopped_by_rule}
     for key in ("apogee_m", "max_speed_mps", "max_mach", "max_dynamic_pressure_pa", "max_alpha_ascent_deg",
                 "touchdown_time_s"):
@@ -137,6 +138,8 @@ def format_statistics(s: dict, title: str = "") -> str:
     rows.append(("Sampler, seed", f"{s['sampler']}, {s['seed']}", "-"))
     rows.append(("Wall time (flights/s)", f"{s['wall_s']:.2f} ({s['flights_per_s']:.2f})", "s"))
     rows.append(("Warm-up (compile or cache)", f"{s['warm_up_s']:.2f}", "s"))
+    if s.get("cluster_start_s"):
+        rows.append(("Dask cluster start (workers ready)", f"{s['cluster_start_s']:.2f}", "s"))
     w0 = max(len(r[0]) for r in rows)
     w1 = max(len(r[1]) for r in rows)
     head = [title, "-" * (w0 + w1 + 8)] if title else []
