@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import importlib
 import os
+import signal
 import sys
 import time
 
@@ -143,6 +144,13 @@ def spin_node(factory) -> int:
     code = EXIT_OK
     try:
         node = factory()
+        # SIGINT (the launcher's clean stop) ends the spin loop between callbacks, never inside one:
+        # a KeyboardInterrupt raised in the middle of the recorder's MCAP write corrupted the chunk
+        # being written (seen once after a node was killed)
+        def _stop(signum, frame, _node=node):
+            if _node.exit_code is None:
+                _node.exit_code = EXIT_OK
+        signal.signal(signal.SIGINT, _stop)
         try:
             from rclpy.experimental import EventsExecutor
             executor = EventsExecutor()
