@@ -97,13 +97,12 @@ def test_flight_i_is_the_same_alone_in_any_batch_and_on_any_number_of_workers(ri
         for k in RESULTS:
             np.testing.assert_allclose(run.results[k], ref.results[k], rtol=1e-9, atol=0, err_msg=f"{name}: {k}")
     m = BatchModel(rigid_cfg)
-    nominal = {k: float(v[0]) for k, v in m.nominal_draws(1).items()}
     disp = rigid_cfg.dispersion
     for i in (0, 13, 63):                                         # alone: a batch of one
         named = dispersion.draws(disp, ref.seed, N64, flights=[i])
         for k, v in named.items():
             assert v[0] == ref.inputs[k][i], k
-        out = results_table(m.run(dispersion.kernel_draws(named, 1, nominal)))
+        out = results_table(m.run(named))
         for k in RESULTS:
             assert out[k][0] == pytest.approx(ref.results[k][i], rel=1e-9, nan_ok=True), (i, k)
     assert np.all(ref.results["status"] == OK)
@@ -270,9 +269,7 @@ def test_turbulence_gust_and_wind_fly_the_same_through_the_batch_path(rigid_cfg)
     run = engine.run_monte_carlo(cfg, flights=6, workers=0, batch_size=4, progress=False)
     seeds = run.inputs["turbulence_seed"]
     assert len(set(seeds)) == 6 and len(set(run.results["max_beta_ascent_deg"])) == 6
-    alone = m.run(dispersion.kernel_draws(dispersion.draws(cfg.dispersion, run.seed, 6, flights=[4]), 1,
-                                          {k: float(v[0]) for k, v in m.nominal_draws(1).items()}),
-                  turbulence_seeds=seeds[4:5])
+    alone = m.run(dispersion.draws(cfg.dispersion, run.seed, 6, flights=[4]), turbulence_seeds=seeds[4:5])
     assert results_table(alone)["apogee_m"][0] == run.results["apogee_m"][4]
 
 

@@ -25,8 +25,6 @@ from scipy.stats import qmc
 
 from rocket_core.config_dispersion import VARIABLES
 
-from .params import DRAW_COLUMNS
-
 ATMOSPHERE_CODES = {"us76": 0.0, "mil_hdbk_310": 1.0, "hot_day": 2.0, "cold_day": 3.0}
 _TINY = 1e-15
 
@@ -93,10 +91,3 @@ def turbulence_seeds(seed: int, n_flights: int, flights=None) -> np.ndarray:
     idx = np.arange(n_flights) if flights is None else np.asarray(flights, dtype=int)
     return np.array([int(np.random.SeedSequence(seed, spawn_key=(int(i), TURBULENCE_SEED_KEY))
                          .generate_state(1, np.uint64)[0] >> np.uint64(1)) for i in idx], dtype=np.int64)
-
-
-def kernel_draws(named: dict, n: int, nominal: dict) -> dict:
-    """Named draws completed with the nominal value of every kernel column not dispersed."""
-    out = {k: np.asarray(named[k], float) if k in named else np.full(n, nominal[k]) for k in DRAW_COLUMNS}
-    out["total_impulse_factor"] = np.asarray(named.get("total_impulse_factor", np.ones(n)), float)
-    return out

@@ -52,10 +52,10 @@ def fly_flights(cfg, named: dict, n: int, start: int = 0, keep_traces: int = 0):
     keep_traces flights of the run."""
     m = _model(cfg)
     seeds = named.get("turbulence_seed")
-    draws = dispersion.kernel_draws(named, n, _flatten_nominal(m))
+    draws = {k: v for k, v in named.items() if k != "turbulence_seed"}
     if start >= keep_traces:
-        return m.run(draws, turbulence_seeds=seeds)
-    out, traces = m.run(draws, turbulence_seeds=seeds, keep=[start + j < keep_traces for j in range(n)])
+        return m.run(draws, turbulence_seeds=seeds, n=n)
+    out, traces = m.run(draws, turbulence_seeds=seeds, keep=[start + j < keep_traces for j in range(n)], n=n)
     return out, {start + j: tr for j, tr in enumerate(traces) if tr is not None}
 
 
@@ -85,10 +85,6 @@ def _prepare(cfg) -> float:
     return warm_up(_model(cfg))
 
 
-def _flatten_nominal(m: BatchModel) -> dict:
-    return {k: float(v[0]) for k, v in m.nominal_draws(1).items()}
-
-
 def half_widths(apogee: np.ndarray, rng: np.ndarray) -> tuple:
     """Relative 95 % confidence half-widths of the mean apogee and the mean range."""
     out = []
@@ -101,13 +97,18 @@ def half_widths(apogee: np.ndarray, rng: np.ndarray) -> tuple:
     return tuple(out)
 
 
-def touchdown_range(results: dict, cfg) -> np.ndarray:
-    """Horizontal distance [m] of each touchdown from the launch site (local ENU on the WGS-84 ellipsoid)."""
+def touchdown_en(results: dict, cfg) -> tuple:
+    """(east, north) [m] of each touchdown from the launch site (local ENU on the WGS-84 ellipsoid)."""
     import pymap3d
     la = cfg.launch
     e, n, _ = pymap3d.geodetic2enu(results["touchdown_latitude_deg"], results["touchdown_longitude_deg"],
                                    la.altitude_m, la.latitude_deg, la.longitude_deg, la.altitude_m)
-    return np.hypot(e, n)
+    return np.asarray(e, float), np.asarray(n, float)
+
+
+def touchdown_range(results: dict, cfg) -> np.ndarray:
+    """Horizontal distance [m] of each touchdown from the launch site."""
+    return np.hypot(*touchdown_en(results, cfg))
 
 
 def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None, workers: int | None = None,
@@ -129,7 +130,6 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
     cfg = cfg.model_copy(update={"dispersion": disp})
     model = _model(cfg)
     t_warm = warm_up(model)
-    nominal = _flatten_nominal(model)
     t0 = time.perf_counter()
     named_all = dispersion.draws(disp, seed, n_total)
     if model.turbulent:
@@ -231,10 +231,7 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
         bar.close()
     n = prefix_done()
     out = np.concatenate([outs[s] for s in starts if s < n])
-    inputs = dispersion.kernel_draws({k: v[:n] for k, v in named_all.items()}, n, nominal)
-    inputs = {k: v for k, v in inputs.items() if k in named_all}
-    if "turbulence_seed" in named_all:
-        inputs["turbulence_seed"] = named_all["turbulence_seed"][:n]
+    inputs = {k: v[:n] for k, v in named_all.items()}
     return MonteCarloRun(inputs=inputs, results=results_table(out), final_state=out[:, -13:], seed=seed,
                          sampler=disp.sampler, wall_s=time.perf_counter() - t0, warm_up_s=t_warm,
                          stopped_by_rule=stopped, workers=n_workers, traces={i: t for i, t in traces.items() if i < n},

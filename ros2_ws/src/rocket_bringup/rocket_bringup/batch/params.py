@@ -109,11 +109,13 @@ class BatchModel:
         d["atmosphere"] = np.full(n, self.nominal_atmosphere)
         return d
 
-    def kernel_inputs(self, draws: dict) -> tuple:
-        """(y0, r0, axis, kernel draw matrix) of a batch from its named draws (arrays of one length)."""
+    def kernel_inputs(self, draws: dict, n: int | None = None) -> tuple:
+        """(y0, r0, axis, kernel draw matrix) of a batch of n flights from its named draws (arrays of one
+        length; n defaults to it)."""
         la = self.cfg.launch
-        n = len(next(iter(draws.values())))
-        cols = {k: np.asarray(draws.get(k, np.full(n, NOMINAL[k])), float) for k in DRAW_COLUMNS}
+        n = len(next(iter(draws.values()))) if n is None else n
+        nominal = self.nominal_draws(n)            # what a draw leaves out stays nominal
+        cols = {k: np.asarray(draws.get(k, nominal[k]), float) for k in DRAW_COLUMNS}
         y0 = np.empty((n, 13))
         r0 = np.empty((n, 3))
         axis = np.empty((n, 3))
@@ -133,13 +135,13 @@ class BatchModel:
                               f"({', '.join(ATMOSPHERES)})")
         return y0, r0, axis, d
 
-    def run(self, draws: dict, python: bool = False, turbulence_seeds=None, keep=None) -> np.ndarray:
+    def run(self, draws: dict, python: bool = False, turbulence_seeds=None, keep=None, n=None) -> np.ndarray:
         """Fly a batch; returns one row per flight (flight.RESULTS, then the final 13-state).
 
         turbulence_seeds: per flight, the seed of its turbulence stream (default: mission.seed, the
         stream the other runners draw from). keep: per flight True to keep its per-step history, then
         returned as (rows, traces) with traces[i] an array (steps x flight.TRACE) or None."""
-        y0, r0, axis, d = self.kernel_inputs(draws)
+        y0, r0, axis, d = self.kernel_inputs(draws, n)
         n = len(y0)
         seeds = np.full(n, self.cfg.mission.seed, dtype=np.int64) if turbulence_seeds is None else turbulence_seeds
         rngs = [stream(int(s), TURBULENCE_STREAM) for s in seeds]

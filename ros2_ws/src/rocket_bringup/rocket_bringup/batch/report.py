@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .engine import MonteCarloRun
+from .engine import MonteCarloRun, touchdown_en
 from .flight import STATUS
 
 SIGMAS = (1, 2, 3)
@@ -30,12 +30,7 @@ SIGMAS = (1, 2, 3)
 
 def local_en(run: MonteCarloRun, cfg) -> tuple:
     """(east, north) [m] of each touchdown from the launch site (local ENU, WGS-84)."""
-    import pymap3d
-    la = cfg.launch
-    r = run.results
-    e, n, _ = pymap3d.geodetic2enu(r["touchdown_latitude_deg"], r["touchdown_longitude_deg"], la.altitude_m,
-                                   la.latitude_deg, la.longitude_deg, la.altitude_m)
-    return np.asarray(e, float), np.asarray(n, float)
+    return touchdown_en(run.results, cfg)
 
 
 def ellipse(mean, cov, k: float, n: int = 181) -> np.ndarray:
