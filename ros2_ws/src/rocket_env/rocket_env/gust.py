@@ -34,20 +34,21 @@ class DiscreteGust:
     """1-cosine gust of the ``environment.gust`` config (body-axis velocities u, v, w)."""
 
     def __init__(self, gust_cfg):
-        self.cfg = gust_cfg
+        self.cfg = c = gust_cfg
         self.enabled = gust_cfg.enabled
+        nan = math.nan
+        self._params = (bool(self.enabled), tuple(float(v) for v in c.length_m),
+                        tuple(float(v) for v in c.amplitude_mps), tuple(1.0 if a else 0.0 for a in c.axes),
+                        nan if c.start_time_s is None else float(c.start_time_s),
+                        nan if c.start_height_m is None else float(c.start_height_m))
 
     def initial_state(self) -> GustState:
         return GustState()
 
     def kernel_params(self) -> tuple:
-        """(enabled, lengths, amplitudes, axes as 0/1, start time, start height; NaN: not set) of the kernels."""
-        c = self.cfg
-        nan = math.nan
-        return (bool(self.enabled), tuple(float(v) for v in c.length_m), tuple(float(v) for v in c.amplitude_mps),
-                tuple(1.0 if a else 0.0 for a in c.axes),
-                nan if c.start_time_s is None else float(c.start_time_s),
-                nan if c.start_height_m is None else float(c.start_height_m))
+        """(enabled, lengths, amplitudes, axes as 0/1, start time, start height; NaN: not set) of the kernels
+        (built once: the config is frozen)."""
+        return self._params
 
     def triggered(self, t: float, height_agl_m: float) -> bool:
         _, _, _, _, t0, h0 = self.kernel_params()
