@@ -94,6 +94,12 @@ def test_graph_equals_in_process_runner(nominal, nominal_inprocess):
         assert a == pytest.approx(b, rel=1e-9, abs=1e-12)
     assert summarize(got).apogee_m == pytest.approx(summarize(ref).apogee_m, rel=1e-9)
     assert summarize(got).touchdown_time_s == pytest.approx(summarize(ref).touchdown_time_s, rel=1e-9)
+    # the events, each with the state of its step, arrive through DDS and the MCAP as they were made
+    key = lambda e: (e.t, e.name)  # noqa: E731
+    assert [(e.name, e.step, len(e.state)) for e in sorted(got.events, key=key)] == \
+        [(e.name, e.step, 13) for e in sorted(ref.events, key=key)]
+    for a, b in zip(sorted(got.events, key=key), sorted(ref.events, key=key)):
+        np.testing.assert_allclose(a.state, b.state, rtol=1e-9, atol=1e-12)
 
 
 def test_same_seed_gives_identical_payloads(tmp_path):

@@ -124,6 +124,19 @@ def test_launch_file_starts_the_participants_of_the_table(monkeypatch):
     assert made == [schedule.EXECUTABLES[p] + (p,) for p in PARTICIPANTS]
 
 
+def test_the_batch_flight_loop_flies_the_stages_of_the_table_in_order():
+    """The compiled batch loop is one fused function: its stage sequence (marked '# stage NAME') must be
+    the table's, less the stages that do not act on the flight."""
+    import inspect
+    import re
+    from rocket_bringup.batch import flight
+    table = tuple(s.name for s in STAGES if s.name not in flight.STAGES_LEFT_OUT)
+    assert flight.STAGES_FLOWN == table
+    assert set(flight.STAGES_LEFT_OUT) == {s.name for s in STAGES} - set(table)
+    marked = tuple(re.findall(r"# stage (\w+)", inspect.getsource(flight.fly)))
+    assert marked == table
+
+
 # ---------------------------------------------------------------------------------------- review items
 SOUNDING = """   PRES   HGHT   TEMP   DRCT   SKNT
     hPa      m      C    deg   knot
@@ -152,7 +165,7 @@ def test_a_set_run_of_a_mission_with_a_sounding_file_finds_the_file(tmp_path, de
     cfg = load_config(out)                                           # found from the derived copy's folder
     assert cfg.mission.name == "with_set" and Path(cfg.environment.sounding_file).is_absolute()
     from rocket_env.model import EnvironmentModel
-    env = EnvironmentModel(cfg)
+    env = EnvironmentModel.from_config(cfg)
     n, e, _ = env.wind.at(0.0)                                       # 10 kt from 270 deg: air moves east
     assert e == pytest.approx(10 * 0.514444, rel=1e-6) and abs(n) < 1e-9
     p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "validate", "--config", str(mission / "m.yaml"),

@@ -7,7 +7,7 @@ from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import Participant, spin_node
 from rocket_dynamics.mass import MassModel
 
-from .aeroelastic import AeroelasticModel
+from . import aeroelastic
 from .model import AeroModel
 
 
@@ -16,12 +16,12 @@ class AeroNode(Participant):
         super().__init__("aero")
         mass = MassModel.from_config(self.cfg)
         self.model = AeroModel(self.cfg, mass)
-        self.elastic = AeroelasticModel(self.cfg, mass)
+        self.elastic, self.es = aeroelastic.build(self.cfg, mass)
 
     def on_step(self, step, msgs):
         state = cv.state_from_msg(msgs["state"], self.dt)
         env = cv.env_from_msg(msgs["environment"], self.dt)
-        aero, elastic = self.elastic.step(state, self.model.step(state, env))
+        self.es, (aero, elastic) = self.elastic.step(self.es, state, self.model.step(state, env))
         self.publish("aero_loads", cv.aero_to_msg(aero))
         self.publish("aeroelastic", cv.elastic_to_msg(elastic))
 

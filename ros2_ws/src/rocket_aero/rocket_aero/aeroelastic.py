@@ -58,8 +58,26 @@ class ElasticOutput:
         return math.hypot(self.nose_tip_body[1], self.nose_tip_body[2])
 
 
+@dataclass(frozen=True)
+class ElasticState:
+    """The modal state carried between exchange steps: basis coordinates and their rates (nb, 2),
+    columns the pitch and yaw planes (empty when the structure is off)."""
+
+    y: np.ndarray = None
+    ydot: np.ndarray = None
+
+
+def build(cfg, mass_model) -> tuple:
+    """(AeroelasticModel, its initial ElasticState) of a mission config."""
+    model = AeroelasticModel(cfg, mass_model)
+    return model, model.initial_state()
+
+
 class AeroelasticModel:
-    """Structure, time-varying modes, load mapping and modal state of one vehicle.
+    """Structure, time-varying modes and load mapping of one vehicle (frozen once built).
+
+    ``step(state, vehicle, aero) -> (state, (aero, ElasticOutput))`` once per exchange step; the
+    modal state is the ``ElasticState``.
 
     Parameters
     ----------
@@ -102,6 +120,10 @@ class AeroelasticModel:
             fin=np.array([b.T @ mpr_matrix(beam, [x])[:, 0] for x in sh.fin_cp]),            # (n_mach, nb)
             body_cp=sh.body_cp, fin_cp=sh.fin_cp)
 
+    def initial_state(self) -> ElasticState:
+        """At rest (undeformed)."""
+        return ElasticState(*self.integrator.initial_state()) if self.enabled else ElasticState()
+
     def _interp(self, key, i, w):
         a = self.pre[key]
         return (1.0 - w) * a[i] + w * a[i + 1]
@@ -109,10 +131,12 @@ class AeroelasticModel:
     def propellant(self, t):
         return self.mass_model.motor.propellant(max(t, 0.0))
 
-    def step(self, state, aero: AeroOutput):
-        """(aero output with the increments applied per the coupling, ElasticOutput) at step k."""
+    def step(self, es: ElasticState, state, aero: AeroOutput):
+        """(ElasticState at k+1, (aero output with the increments applied per the coupling, ElasticOutput))
+        at step k: the deformed shape of state es gives the increments; the modes advance over the step
+        under the loads of step k."""
         if not self.enabled:
-            return aero, ElasticOutput(state.t, state.step, "none", (), (), (), (), (), (0.0, 0.0, 0.0))
+            return es, (aero, ElasticOutput(state.t, state.step, "none", (), (), (), (), (), (0.0, 0.0, 0.0)))
         c = aero.coefficients
         mp = self.propellant(state.t)
         i, w = self.shapes.weights(c.mach)
@@ -120,7 +144,7 @@ class AeroelasticModel:
         x_cg, d = state.x_cg, c.d_ref
         qs = aero.dynamic_pressure * c.s_ref
         # deformed shape at t_k: local incidence changes (pitch: w' -> alpha, yaw: v' -> beta)
-        y = self.integrator.y
+        y = es.y
         sum_slope = self._interp("slope", i, w) @ y          # (2,): sum shape_i slope_i, per plane
         sum_slope_s = self._interp("slope_s", i, w) @ y      # sum shape_i s_i slope_i
         fin_slope = self.fin_slope @ y
@@ -144,7 +168,7 @@ class AeroelasticModel:
             g_pitch = g_pitch - qs * (a1 * fb[:, 0] + b1 * fin_slope[0] * g_fin)
             g_yaw = g_yaw + qs * (a1y * fb[:, 1] + b1y * fin_slope[1] * g_fin)
         gen_force = np.stack([g_pitch, g_yaw], axis=1)
-        om, eta, etad = self.integrator.modal_coordinates(mp, self.dt)
+        om, eta, etad = self.integrator.modal_coordinates(es.y, es.ydot, mp, self.dt)
         nose = self.nose_row @ y
         df = (0.0, qs * dcy, -qs * dcn)
         dm = (0.0, qs * d * dcm, qs * d * dcnw)
@@ -152,9 +176,9 @@ class AeroelasticModel:
                             tuple(eta[:, 0]), tuple(etad[:, 0]), tuple(eta[:, 1]), tuple(etad[:, 1]),
                             (0.0, float(nose[1]), float(nose[0])), float(dcn), float(dcm), float(dcy),
                             float(dcnw), df, dm)
-        self.integrator.step(mp, self.dt, gen_force)
+        es = ElasticState(*self.integrator.step(es.y, es.ydot, mp, self.dt, gen_force))
         if self.coupling == "none":
-            return aero, out
+            return es, (aero, out)
         f, m = aero.force_body, aero.moment_body
         # explicit constructors: dataclasses.replace costs more than the rest of this step
         cf = AeroCoefficients(
@@ -164,7 +188,7 @@ class AeroelasticModel:
             dcn_yaw_dbeta=c.dcn_yaw_dbeta, cmq=c.cmq, cnr=c.cnr, clp=c.clp, mach_clamped=c.mach_clamped)
         fed = AeroOutput(aero.t, aero.step, (f[0], f[1] + df[1], f[2] + df[2]), (m[0], m[1] + dm[1], m[2] + dm[2]),
                          aero.airspeed, aero.dynamic_pressure, cf)
-        return fed, out
+        return es, (fed, out)
 
     def loop_gain(self, c, dynamic_pressure, x_cg, propellant_kg):
         """Spectral radius of the static two-way loop (deflection -> load increments -> deflection)

@@ -112,39 +112,41 @@ def damped_step(omega, zeta, dt):
 
 
 class ModalIntegrator:
-    """Elastic state of both bending planes in the basis coordinates, advanced step by step.
+    """Exact step of both bending planes in the basis coordinates (frozen: the state is the caller's).
 
-    Columns 0 and 1 of the state arrays are the pitch (x-z, w) and yaw (x-y, v) planes.
+    The state is (y, ydot), arrays (nb, 2) whose columns 0 and 1 are the pitch (x-z, w) and yaw
+    (x-y, v) planes; ``initial_state()`` is at rest. The modes at a propellant mass are memoised
+    (a pure function of it).
     """
 
     def __init__(self, modes: TimeVaryingModes, zeta: float):
         self.modes = modes
         self.zeta = zeta
-        nb = modes.basis.shape[1]
-        self.y = np.zeros((nb, 2))
-        self.ydot = np.zeros((nb, 2))
+        self.nb = modes.basis.shape[1]
         self._cache = None
+
+    def initial_state(self) -> tuple:
+        return np.zeros((self.nb, 2)), np.zeros((self.nb, 2))
 
     def _modal(self, mp, dt):
         key = (mp, dt)
-        if self._cache is None or self._cache[0] != key:
+        cache = self._cache
+        if cache is None or cache[0] != key:
             om, v, m_r = self.modes.at(mp)
-            self._cache = (key, om, v, v.T @ m_r, damped_step(om, self.zeta, dt))
-        return self._cache[1:]
+            cache = self._cache = (key, om, v, v.T @ m_r, damped_step(om, self.zeta, dt))
+        return cache[1:]
 
-    def modal_coordinates(self, mp, dt):
-        """(omega, eta (H, 2), eta_dot (H, 2)) of the current state on the modes at mp."""
+    def modal_coordinates(self, y, ydot, mp, dt):
+        """(omega, eta (H, 2), eta_dot (H, 2)) of state (y, ydot) on the modes at mp."""
         om, _, proj, _ = self._modal(mp, dt)
-        return om, proj @ self.y, proj @ self.ydot
+        return om, proj @ y, proj @ ydot
 
-    def step(self, mp, dt, generalized_force):
-        """Advance over dt with the basis-coordinate force B^T F (nb, 2) held."""
+    def step(self, y, ydot, mp, dt, generalized_force):
+        """(y, ydot) after dt from (y, ydot) with the basis-coordinate force B^T F (nb, 2) held."""
         om, v, proj, (a11, a12, a21, a22, b1, b2) = self._modal(mp, dt)
-        eta, etad = proj @ self.y, proj @ self.ydot
+        eta, etad = proj @ y, proj @ ydot
         f = v.T @ generalized_force
         c = lambda a: a[:, None]  # noqa: E731
         eta_n = c(a11) * eta + c(a12) * etad + c(b1) * f
         etad_n = c(a21) * eta + c(a22) * etad + c(b2) * f
-        self.y = v @ eta_n
-        self.ydot = v @ etad_n
-        return om, eta_n, etad_n
+        return v @ eta_n, v @ etad_n

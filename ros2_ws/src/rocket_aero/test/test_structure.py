@@ -100,9 +100,10 @@ def test_modal_dynamics_settle_to_the_static_fe_deflection(vehicle):
     rng = np.random.default_rng(3)
     load = np.zeros(beam.ndof)
     load[beam.w_dof] = rng.normal(0.0, 50.0, len(beam.nodes))
+    y, ydot = integ.initial_state()
     for _ in range(1500):
-        integ.step(0.0, 0.01, np.stack([tv.basis.T @ load, np.zeros(tv.basis.shape[1])], axis=1))
-    u_modal = tv.basis @ integ.y[:, 0]
+        y, ydot = integ.step(y, ydot, 0.0, 0.01, np.stack([tv.basis.T @ load, np.zeros(tv.basis.shape[1])], axis=1))
+    u_modal = tv.basis @ y[:, 0]
     # the FE model's static deflection of a free body (inertia relief): K u = F - M R a, R^T M u = 0
     m = st.mass_matrix(0.0)
     r = beam.rigid_vectors()
@@ -135,7 +136,7 @@ def test_exact_step_is_stable_for_a_mode_far_above_the_step_rate():
 
 def test_rigid_rotation_is_an_incidence_change(vehicle):
     """Rotating the whole body by delta changes the loads exactly as the database's incidence slopes."""
-    from rocket_aero.aeroelastic import AeroelasticModel
+    from rocket_aero.aeroelastic import AeroelasticModel, ElasticState
     from rocket_aero.model import AeroModel
     from rocket_core.types import AeroOutput
     cfg, mm, _ = vehicle
@@ -144,12 +145,13 @@ def test_rigid_rotation_is_an_incidence_change(vehicle):
     c = aero_model.coefficients(1.5, math.radians(2.0), math.radians(1.0), mm.at(2.0).mass, True)
     delta = 1e-3
     r = ae.structure.beam.rigid_vectors()[:, 1]        # w = s, w' = 1: tail down, nose up
-    ae.integrator.y = np.stack([ae.modes.basis.T @ r * delta, ae.modes.basis.T @ r * 2 * delta], axis=1)
+    y = np.stack([ae.modes.basis.T @ r * delta, ae.modes.basis.T @ r * 2 * delta], axis=1)
+    deformed = ElasticState(y, np.zeros_like(y))
 
     class S:
         t, step, x_cg, thrust_force_body = 2.0, 200, mm.at(2.0).x_cg, (0.0, 0.0, 0.0)
     aero = AeroOutput(2.0, 200, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), 500.0, 1e5, c)
-    fed, out = ae.step(S, aero)
+    _, (fed, out) = ae.step(deformed, S, aero)
     assert out.delta_cn == pytest.approx(c.dcn_dalpha * delta, rel=1e-9)
     assert out.delta_cm == pytest.approx(c.dcm_dalpha * delta, rel=1e-9)
     assert out.delta_cy == pytest.approx(c.dcy_dbeta * 2 * delta, rel=1e-9)

@@ -38,7 +38,8 @@ def flight_from_mcap(path: Path, accel_range: float | None = None):
                 if accel_range is not None and max(abs(a.x), abs(a.y), abs(a.z)) >= accel_range * (1 - 1e-9):
                     saturated += 1
             else:
-                events.append(FlightEvent(msg.name, stamp_s(msg.header), msg.step, msg.value, msg.source_node))
+                events.append(FlightEvent(msg.name, stamp_s(msg.header), msg.step, msg.value, msg.source_node,
+                                          tuple(getattr(msg, "state", ()))))
     steps = sorted(set(states) & set(aeros))
     if not steps:
         raise ValueError(f"{path}: no step with both /rocket/state and /rocket/aero_loads")

@@ -27,10 +27,10 @@ class Models:
     def __init__(self, cfg):
         self.cfg = cfg
         self.dynamics = DynamicsModel(cfg)
-        self.environment = EnvironmentModel(cfg)
+        self.environment = EnvironmentModel.from_config(cfg)
         self.aero = AeroModel(cfg, self.dynamics.mass)
         self.aeroelastic = AeroelasticModel(cfg, self.dynamics.mass)
-        self.recovery = RecoveryModel(cfg)
+        self.recovery = RecoveryModel(cfg.recovery)
         self.sensor = SensorModel(cfg, self.dynamics.earth.omega,
                                   build_navigation(cfg, self.dynamics.earth, self.dynamics.mass, self.aero))
 
@@ -109,6 +109,8 @@ class _Flight:
         self.cfg, self.m, self.mode, self.on_step, self.sensors = cfg, m, mode, on_step, sensors
         self.s = m.dynamics.initial_state()
         self.rs = m.recovery.initial_state()
+        self.es = m.environment.initial_state()
+        self.ae = m.aeroelastic.initial_state()
         self.rows = RowRecorder()
         self.sens = None
         self.elastic = None
@@ -118,15 +120,15 @@ class _Flight:
         io["state"], io["clock"] = vs, vs.t
 
     def environment(self, io):
-        io["environment"] = self.m.environment.step(io["state"])
+        self.es, io["environment"] = self.m.environment.step(self.es, io["state"])
 
     def aero(self, io):
         vs = io["state"]
-        aero, self.elastic = self.m.aeroelastic.step(vs, self.m.aero.step(vs, io["environment"]))
+        self.ae, (aero, self.elastic) = self.m.aeroelastic.step(self.ae, vs, self.m.aero.step(vs, io["environment"]))
         io["aero_loads"], io["aeroelastic"] = aero, self.elastic
 
     def recovery(self, io):
-        self.rs, io["recovery_loads"], io["events"] = self.m.recovery.step(self.rs, io["state"], io["environment"])
+        self.rs, (io["recovery_loads"], io["events"]) = self.m.recovery.step(self.rs, io["state"], io["environment"])
 
     def sensors_(self, io):
         self.sens = self.m.sensor.step(io["state"], io["environment"]) if self.sensors else None

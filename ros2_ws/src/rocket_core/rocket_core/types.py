@@ -92,10 +92,15 @@ class RecoveryOutput:
 
 @dataclass(frozen=True)
 class FlightEvent:
-    """A discrete event (rocket_msgs/FlightEvent)."""
+    """A discrete event (rocket_msgs/FlightEvent): what, when, and the vehicle's state then.
+
+    state: the 13-float state (ECEF position, ECEF velocity, quaternion body to ECEF, body rates) of
+    the step at which the event was detected (empty where unknown, e.g. a recording made before it
+    was added)."""
 
     name: str
     t: float
     step: int
     value: float = 0.0
     source: str = field(default="")
+    state: tuple = ()

@@ -23,7 +23,7 @@ from rocket_core.ros.qos import topic_profile
 from rocket_core.schedule import (ACK_TOPICS, PARTICIPANTS, TOPICS, inputs_of, needed_steps, outputs_of, producer_of,
                                   subscribers_of)
 
-from .model import DynamicsModel
+from .model import build
 
 STARTUP_TIMEOUT_S = 90.0
 CLOSE_TIMEOUT_S = 20.0
@@ -36,7 +36,7 @@ class DynamicsNode(Node):
         self.cfg = load_node_config(self)
         self.dt = self.cfg.mission.exchange_step_s
         self.timeout = self.cfg.mission.participant_timeout_s
-        self.model = DynamicsModel(self.cfg)
+        self.model, self.s = build(self.cfg)
         outs = {k: msg_class(TOPICS[k].type) for k in outputs_of("dynamics") + ("status",)}
         self.pubs = {k: self.create_publisher(c, TOPICS[k].name, topic_profile(k)) for k, c in outs.items()}
         self.expected = {k: len(subscribers_of(k)) for k in outs}
@@ -48,7 +48,6 @@ class DynamicsNode(Node):
             self.create_subscription(c, TOPICS[k].name, self._make_cb(k), topic_profile(k))
         self.ready = set()
         self.create_subscription(StepAck, TOPICS["ready"].name, self._on_ready, topic_profile("ready"))
-        self.s = self.model.initial_state()
         self.pending = []
         self.running = False
         self.final_step = None

@@ -163,8 +163,17 @@ class HeldLoads:
         return self.f, self.m
 
 
+def build(cfg) -> tuple:
+    """(DynamicsModel, its initial DynState: at rest on the rail at ignition) of a mission config."""
+    model = DynamicsModel(cfg)
+    return model, model.initial_state()
+
+
 class DynamicsModel:
-    """6-DoF vehicle dynamics for one mission config.
+    """6-DoF vehicle dynamics for one mission config (frozen once built; the state is ``DynState``).
+
+    ``observe(state) -> VehicleState`` publishes step k; ``step(state, aero, recovery, environment)
+    -> (state at k+1, events)`` (``advance``) integrates to k+1 with the loads of step k.
 
     Parameters
     ----------
@@ -289,9 +298,11 @@ class DynamicsModel:
                                    ("burnout", self.motor.burn_time_s, ns.step, 0.0),
                                    ("apogee", ns.t, ns.step, h_apo), ("touchdown", t_td, ns.step, frac))):
             if hit:
-                events.append(FlightEvent(*ev, "dynamics"))
+                events.append(FlightEvent(*ev, "dynamics", tuple(ns.y)))
         ig, rx, bo, ap, ld = flags
         return replace(ns, ignited=ig, rail_exited=rx, burnout=bo, apogee=ap, landed=ld), events
+
+    step = advance          # the protocol's name (rocket_core.protocol)
 
     def phase(self, s: DynState) -> int:
         if s.landed:

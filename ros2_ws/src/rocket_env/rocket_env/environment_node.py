@@ -6,17 +6,18 @@ import sys
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import Participant, spin_node
 
-from .model import EnvironmentModel
+from .model import build
 
 
 class EnvironmentNode(Participant):
     def __init__(self):
         super().__init__("environment")
-        self.model = EnvironmentModel(self.cfg)
+        self.model, self.es = build(self.cfg)
 
     def on_step(self, step, msgs):
         state = cv.state_from_msg(msgs["state"], self.dt)
-        self.publish("environment", cv.env_to_msg(self.model.step(state)))
+        self.es, env = self.model.step(self.es, state)
+        self.publish("environment", cv.env_to_msg(env))
 
 
 def main():

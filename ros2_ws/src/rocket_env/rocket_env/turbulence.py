@@ -239,7 +239,10 @@ ZERO_STATE = (0.0,) * 11
 
 
 class VonKarman:
-    """Von Karman turbulence generator, stepped once per exchange step.
+    """Von Karman turbulence generator (frozen parameters), stepped once per exchange step.
+
+    The filters' state (``ZERO_STATE`` at the start) and the noise stream are the caller's: ``step``
+    takes them and returns the new filter state, so the generator itself never changes.
 
     Parameters
     ----------
@@ -248,17 +251,15 @@ class VonKarman:
     p_exceed : float, probability of exceedance (medium/high-altitude intensity)
     span_m : float, span b for the angular rates
     rates : bool, generate p, q, r
-    rng : numpy Generator
     intensity : float, multiplies every sigma (1: the tables' values)
     """
 
-    def __init__(self, dt, w20_mps, p_exceed, span_m, rates, rng, intensity=1.0):
+    def __init__(self, dt, w20_mps, p_exceed, span_m, rates, intensity=1.0):
         if p_exceed not in SIGMA_TABLE_FTPS:
             raise ValueError(f"probability of exceedance {p_exceed}: accepted {sorted(SIGMA_TABLE_FTPS)}")
-        self.dt, self.w20, self.pe, self.b, self.rates, self.rng = dt, w20_mps, p_exceed, span_m, rates, rng
+        self.dt, self.w20, self.pe, self.b, self.rates = dt, w20_mps, p_exceed, span_m, rates
         self.intensity = intensity
         self.row = SIGMA_TABLE_FTPS[p_exceed]
-        self.z = ZERO_STATE
         self.noise_scale = math.sqrt(math.pi / dt)
 
     def kernel_params(self) -> tuple:
@@ -269,10 +270,11 @@ class VonKarman:
         """Discrete (b, a) of the u, v, w, p, q, r filters at airspeed v."""
         return dict(zip("uvwpqr", filter_coefficients(lengths, sig, v, self.b, self.dt)))
 
-    def step(self, height_agl_m: float, airspeed_mps: float) -> TurbulenceSample:
-        """One sample of body-axis turbulence (draws 4 normal numbers in a fixed order)."""
-        n = self.rng.standard_normal(4) * self.noise_scale
-        vel, rates, sig, lengths, self.z = von_karman_step(
-            self.z, height_agl_m, airspeed_mps, self.w20, self.row, self.intensity, self.b, self.rates, self.dt,
+    def step(self, z: tuple, rng, height_agl_m: float, airspeed_mps: float) -> tuple:
+        """(new filter state, TurbulenceSample): one sample of body-axis turbulence from filter state z,
+        drawing 4 normal numbers from rng in a fixed order."""
+        n = rng.standard_normal(4) * self.noise_scale
+        vel, rates, sig, lengths, z = von_karman_step(
+            z, height_agl_m, airspeed_mps, self.w20, self.row, self.intensity, self.b, self.rates, self.dt,
             (float(n[0]), float(n[1]), float(n[2]), float(n[3])))
-        return TurbulenceSample(vel, rates, sig, lengths)
+        return z, TurbulenceSample(vel, rates, sig, lengths)

@@ -6,13 +6,22 @@ import pytest
 from scipy.signal import lfilter, welch
 
 from rocket_env.gust import one_minus_cosine
-from rocket_env.turbulence import VonKarman, psd_u, psd_vw, scales
+from rocket_env.turbulence import ZERO_STATE, VonKarman, psd_u, psd_vw, scales
 
 DT = 0.01
 
 
 def generator(seed=1, w20=7.716, pe=1e-3):
-    return VonKarman(DT, w20, pe, 0.521, True, np.random.default_rng(seed))
+    return VonKarman(DT, w20, pe, 0.521, True)
+
+
+def samples(g, seed, h, v, n):
+    """n consecutive samples at constant conditions, the filter state carried from step to step."""
+    z, rng, out = ZERO_STATE, np.random.default_rng(seed), []
+    for _ in range(n):
+        z, ts = g.step(z, rng, h, v)
+        out.append(ts.velocity_body)
+    return out
 
 
 def long_record(h, v, key, n):
@@ -27,7 +36,7 @@ def test_stepwise_filter_equals_lfilter_for_constant_conditions():
     g = generator(seed=3)
     lengths, sig = scales(3000.0, g.w20, g.pe)
     c = g.coefficients(lengths, sig, 250.0)
-    out = np.array([g.step(3000.0, 250.0).velocity_body for _ in range(3000)])
+    out = np.array(samples(g, 3, 3000.0, 250.0, 3000))
     noise = np.random.default_rng(3).standard_normal((3000, 4)) * math.sqrt(math.pi / DT)
     for i, key in enumerate("uvw"):
         # same recursion; a 3rd-order filter with poles near z = 1 amplifies round-off to ~1e-7
@@ -53,12 +62,12 @@ def test_spectra_and_variances_match_von_karman(h, v):
 
 
 def test_same_seed_same_sample_other_seed_other_sample():
-    a = [generator(seed=5).step(1000.0, 200.0) for _ in range(1)]
-    g1, g2, g3 = generator(seed=5), generator(seed=5), generator(seed=6)
-    r1 = [g1.step(1000.0, 200.0).velocity_body for _ in range(500)]
-    r2 = [g2.step(1000.0, 200.0).velocity_body for _ in range(500)]
-    r3 = [g3.step(1000.0, 200.0).velocity_body for _ in range(500)]
-    assert r1 == r2 and r1 != r3 and a
+    g = generator()
+    r1, r2, r3 = (samples(g, seed, 1000.0, 200.0, 500) for seed in (5, 5, 6))
+    assert r1 == r2 and r1 != r3
+    # the generator keeps no state: the same filter state and stream position give the same sample
+    z, ts = g.step(ZERO_STATE, np.random.default_rng(5), 1000.0, 200.0)
+    assert ts.velocity_body == r1[0] and g.step(z, np.random.default_rng(9), 1000.0, 200.0)[1] != ts
 
 
 def test_low_altitude_scales_follow_mil_hdbk_1797():

@@ -4,3 +4,4 @@ uint64 step                       # lockstep step at which it was detected
 string name
 string source_node
 float64 value                     # event-specific (e.g. apogee altitude, deployment airspeed)
+float64[] state                   # 13-state when detected: ECEF r [m], ECEF v [m/s], q body->ECEF (w,x,y,z), body rates [rad/s]

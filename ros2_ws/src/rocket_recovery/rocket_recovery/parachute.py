@@ -52,11 +52,21 @@ class RecoveryState:
     v0: tuple = (0.0, 0.0)
 
 
-class RecoveryModel:
-    """Drogue and main parachutes of one mission config."""
+def build(cfg) -> tuple:
+    """(RecoveryModel, its initial RecoveryState) of a mission config."""
+    model = RecoveryModel(cfg.recovery)
+    return model, model.initial_state()
 
-    def __init__(self, cfg):
-        r = cfg.recovery
+
+class RecoveryModel:
+    """Drogue and main parachutes of the ``recovery`` section of a mission config (frozen once built;
+    the state is ``RecoveryState``).
+
+    ``step(state, vehicle, environment) -> (state, (RecoveryOutput, events))`` once per exchange step.
+    """
+
+    def __init__(self, recovery_cfg):
+        r = recovery_cfg
         self.canopies = (Canopy.from_cfg("drogue", r.drogue) if r.drogue else None,
                          Canopy.from_cfg("main", r.main) if r.main else None)
 
@@ -68,7 +78,7 @@ class RecoveryModel:
         return tuple(c.kernel_row() if c is not None else (0.0,) * 8 for c in self.canopies)
 
     def step(self, rs: RecoveryState, state, env):
-        """(RecoveryState, RecoveryOutput, events) at the published state of step k."""
+        """(RecoveryState, (RecoveryOutput, events)) at the published state of step k."""
         t = state.t
         va = air_velocity_body(state.q_body_to_ned, state.velocity_ned, env)
         airspeed = math.sqrt(sum(c * c for c in va))
@@ -76,13 +86,14 @@ class RecoveryModel:
         new, (cds, rate, cmax, dep0, dep1, fill0, fill1) = recovery_update(
             packed, self.kernel_rows(), t, state.velocity_ned[2], state.phase == PHASE_FLIGHT,
             state.thrust, state.height_agl_m, airspeed)
-        events = [FlightEvent(f"{c.name}_deploy", t, state.step, airspeed, "recovery")
+        y = state.position_ecef + state.velocity_ecef + state.q_body_to_ecef + state.omega_body
+        events = [FlightEvent(f"{c.name}_deploy", t, state.step, airspeed, "recovery", y)
                   for c, dep in zip(self.canopies, (dep0, dep1)) if dep]
         rs = RecoveryState(new[0], (new[1], new[2]), (new[3], new[4]), (new[5], new[6]))
         chute = ParachuteLoad(t, cds, rate, cmax)
         force = parachute_force(chute, t, va, env.density)
         out = RecoveryOutput(t, state.step, force, chute, not math.isnan(new[3]), not math.isnan(new[4]), fill0, fill1)
-        return rs, out, events
+        return rs, (out, events)
 
 
 @kernel

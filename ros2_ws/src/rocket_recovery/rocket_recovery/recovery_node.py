@@ -6,19 +6,18 @@ import sys
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import Participant, spin_node
 
-from .parachute import RecoveryModel
+from .parachute import build
 
 
 class RecoveryNode(Participant):
     def __init__(self):
         super().__init__("recovery")
-        self.model = RecoveryModel(self.cfg)
-        self.rs = self.model.initial_state()
+        self.model, self.rs = build(self.cfg)
 
     def on_step(self, step, msgs):
         state = cv.state_from_msg(msgs["state"], self.dt)
         env = cv.env_from_msg(msgs["environment"], self.dt)
-        self.rs, out, events = self.model.step(self.rs, state, env)
+        self.rs, (out, events) = self.model.step(self.rs, state, env)
         for e in events:
             self.publish("events", cv.event_to_msg(e))
         self.publish("recovery_loads", cv.recovery_to_msg(out))

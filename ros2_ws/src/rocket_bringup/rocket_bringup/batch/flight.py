@@ -48,6 +48,11 @@ from rocket_env.turbulence import von_karman_step
 from rocket_env.wind import from_direction_to_ned, wind_ned_at
 from rocket_recovery.parachute import recovery_update
 
+# the stages of rocket_core.schedule.STAGES this loop flies, in its order (each marked "# stage NAME" in
+# fly); the sensors do not act on the flight and nothing is recorded per step (tests/test_schedule.py)
+STAGES_FLOWN = ("observe", "environment", "aero", "recovery", "advance")
+STAGES_LEFT_OUT = ("sensors", "record")
+
 # status codes of a flight (the per-flight table names them)
 OK, NON_FINITE, NO_RAIL_EXIT, MACH_CLAMPED, NO_TOUCHDOWN, ABOVE_86_KM = 0, 1, 2, 3, 4, 5
 STATUS = {OK: "ok", NON_FINITE: "non-finite state", NO_RAIL_EXIT: "never left the rail",
@@ -142,7 +147,7 @@ def fly(y0, r0, axis, rail_length, d, rng, db_values, db_index, s_ref, d_ref, re
     clamped_steps = 0
     h_step = dt / n_sub
     while True:
-        # 1 dynamics: the published state at t_k
+        # stage observe (dynamics): the published state at t_k
         lat, lon, h, v_ned, q_bn, c_en = observe_kinematics(y)
         if h > 86000.0:
             status = ABOVE_86_KM
@@ -153,7 +158,7 @@ def fly(y0, r0, axis, rail_length, d, rng, db_values, db_index, s_ref, d_ref, re
         landed = flags[4]
         flying = flags[1] and not landed
         h_agl = h - h_ground
-        # 2 environment: atmosphere and mean wind
+        # stage environment: atmosphere and mean wind
         if atmo == 0:
             _, _, rho, a_snd, mu, _ = us76_layers(h)
         else:
@@ -174,7 +179,7 @@ def fly(y0, r0, axis, rail_length, d, rng, db_values, db_index, s_ref, d_ref, re
             n3 = rng.standard_normal() * noise_scale
             turb_v, turb_r, _, _, tz = von_karman_step(tz, max(h_agl, 0.0), v_air, w20, turb_row, intensity, span,
                                                        rates, dt, (n0, n1, n2, n3))
-        # 3 aero: the coefficient set at the state (lookup at the nominal mass, moments moved to this CG)
+        # stage aero: the coefficient set at the state (lookup at the nominal mass, moments moved to this CG)
         va = air_velocity(q_bn, v_ned, wind_ned, gust, turb_v)
         speed, alpha, beta = incidence(va)
         mach = speed / a_snd if a_snd > 0 else 0.0
@@ -187,7 +192,7 @@ def fly(y0, r0, axis, rail_length, d, rng, db_values, db_index, s_ref, d_ref, re
         if c.mach_clamped:
             clamped_steps += 1
         q_dyn = 0.5 * rho * speed * speed
-        # 4 recovery
+        # stage recovery
         airspeed = math.sqrt(va[0] * va[0] + va[1] * va[1] + va[2] * va[2])
         rs, rec = recovery_update(rs, chutes, t, v_ned[2], flying, thrust, h_agl, airspeed)
         chute = ParachuteLoad(t, rec[0], rec[1], rec[2])
@@ -210,7 +215,7 @@ def fly(y0, r0, axis, rail_length, d, rng, db_values, db_index, s_ref, d_ref, re
         if not (math.isfinite(y[0]) and math.isfinite(y[3]) and math.isfinite(y[10])):
             status = NON_FINITE
             break
-        # 7 dynamics: integrate to t_k+1 with the held coefficients
+        # stage advance (dynamics): integrate to t_k+1 with the held coefficients
         wind_ecef = rotate(c_en, wind_ned)
         y_old, t_old = y, t
         for i in range(n_sub):

@@ -73,8 +73,8 @@ class BatchModel:
         self.cfg = cfg
         dyn = models.dynamics if models is not None else DynamicsModel(cfg)
         aero = models.aero if models is not None else AeroModel(cfg, dyn.mass)
-        env = models.environment if models is not None else EnvironmentModel(cfg)
-        rec = models.recovery if models is not None else RecoveryModel(cfg)
+        env = models.environment if models is not None else EnvironmentModel.from_config(cfg)
+        rec = models.recovery if models is not None else RecoveryModel(cfg.recovery)
         self.dynamics = dyn
         motor = dyn.motor
         values, index = aero.lookup.values, aero.lookup.index

@@ -160,11 +160,12 @@ def event_to_msg(e: Event) -> FlightEvent:
     m.header.stamp = stamp(e.t)
     m.step = e.step
     m.name, m.source_node, m.value = e.name, e.source, float(e.value)
+    m.state = [float(v) for v in e.state]
     return m
 
 
 def event_from_msg(m: FlightEvent) -> Event:
-    return Event(m.name, stamp_to_s(m.header.stamp), m.step, m.value, m.source_node)
+    return Event(m.name, stamp_to_s(m.header.stamp), m.step, m.value, m.source_node, tuple(m.state))
 
 
 def ack(step: int, t: float, participant: str) -> StepAck:
