@@ -5,9 +5,10 @@
 
 The twin: warm-up (numba compile into an empty cache, and the load from the disk cache, each
 in a fresh process), one nominal flight to touchdown after warm-up (median of 3), and the
-Monte Carlo of the default mission (Table 6) on a Dask LocalCluster for each --flights, wall
-time from the first draw to the last result; the one-off cluster start (workers up, imports,
-model built, kernel loaded from the cache) is reported on its own, with the rate it gives. RocketPy (its own
+Monte Carlo of the default mission (Table 6) on a Dask LocalCluster for each --flights (worker
+threads, the default; and for the smallest --flights also worker processes), wall time from the
+first draw to the last result; the one-off cluster start (workers up, imports, model built,
+kernel loaded from the cache) is reported on its own, and the rate with it counted. RocketPy (its own
 venv, .venv-bench from requirements/bench.txt, made on first use): the same vehicle exported
 from the twin's models (bench/rocketpy_side.py), one Flight (median of 3), a plain loop of
 Flights with Table 6 drawn, and its MonteCarlo class. Results: bench/results/monte_carlo.json.
@@ -137,11 +138,12 @@ def main():
     twin["nominal"] = {"apogee_m": float(nom["apogee_m"][0]), "max_speed_mps": float(nom["max_speed_mps"][0]),
                        "touchdown_time_s": float(nom["touchdown_time_s"][0])}
     twin["monte_carlo"] = {}
-    for n in args.flights:
-        run = engine.run_monte_carlo(cfg, flights=n, workers=args.workers, progress=False)
+    runs = [(str(n), n, False) for n in args.flights] + [(f"{min(args.flights)}_processes", min(args.flights), True)]
+    for key, n, processes in runs:
+        run = engine.run_monte_carlo(cfg, flights=n, workers=args.workers, progress=False, processes=processes)
         ok = run.results["status"] == 0
         start = run.meta["cluster_start_s"]
-        twin["monte_carlo"][str(n)] = {"flights": n, "workers": run.workers, "wall_s": run.wall_s,
+        twin["monte_carlo"][key] = {"flights": n, "workers": run.workers, "processes": processes, "wall_s": run.wall_s,
                                        "flights_per_s": n / run.wall_s, "cluster_start_s": start,
                                        "flights_per_s_with_cluster_start": n / (run.wall_s + start),
                                        "ok": int(ok.sum()),
@@ -152,6 +154,8 @@ def main():
     ratios = {"one_flight_rocketpy_over_twin": rp["one_flight_s"] / twin["one_flight_s"]}
     for n, mc in twin["monte_carlo"].items():
         ratios[f"mc{n}_over_rocketpy_loop"] = mc["flights_per_s"] / rp["plain_loop"]["flights_per_s"]
+        ratios[f"mc{n}_with_cluster_start_over_rocketpy_loop"] = (mc["flights_per_s_with_cluster_start"]
+                                                                 / rp["plain_loop"]["flights_per_s"])
         if "montecarlo_class" in rp:
             ratios[f"mc{n}_over_rocketpy_montecarlo"] = mc["flights_per_s"] / rp["montecarlo_class"]["flights_per_s"]
     result["ratios"] = ratios

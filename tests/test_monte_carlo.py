@@ -42,7 +42,7 @@ def apogee_cfg(default_cfg):
 
 def _apogees(cfg, variables, n, sampler="mc", seed=1):
     c = _with(cfg, dispersion={"variables": variables, "sampler": sampler})
-    run = engine.run_monte_carlo(c, flights=n, workers=0, seed=seed, progress=False)
+    run = engine.run_monte_carlo(c, flights=n, workers=2, seed=seed, progress=False)   # 2 threads
     return run.results["apogee_m"]
 
 
@@ -86,10 +86,12 @@ def run64(rigid_cfg):
 def test_flight_i_is_the_same_alone_in_any_batch_and_on_any_number_of_workers(rigid_cfg, run64):
     ref = run64
     runs = {"batches of 7": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=0, batch_size=7, progress=False),
-            "batches of 1": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=0, batch_size=1, progress=False),
-            "1 Dask worker": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=1, batch_size=7, progress=False),
-            "2 Dask workers": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=2, batch_size=7,
-                                                     progress=False)}
+            "batches of 1, 2 threads": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=2, batch_size=1,
+                                                              progress=False),
+            "1 Dask worker process": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=1, batch_size=7,
+                                                            processes=True, progress=False),
+            "2 Dask worker threads": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=2, batch_size=7,
+                                                            progress=False)}
     for name, run in runs.items():
         assert run.n == N64, name
         for k, v in ref.inputs.items():

@@ -120,7 +120,7 @@ def _monte_carlo(cfg, args, models) -> int:
     run = engine.run_monte_carlo(cfg, flights=args.flights, sampler=args.sampler, workers=args.workers,
                                  scheduler=args.scheduler, seed=args.seed, until=args.until,
                                  batch_size=args.batch_size, progress=not args.no_progress,
-                                 keep_traces=args.keep_traces)
+                                 keep_traces=args.keep_traces, processes=args.processes)
     out = Path(args.runs_dir or cfg.recorder.output_dir) / (args.name or cfg.mission.name + "_mc")
     stats = write_outputs(run, cfg, out)
     print(format_statistics(stats, f"Monte Carlo ({run.n} flights) -> {out}"))
@@ -152,6 +152,9 @@ def main(argv=None) -> int:
     p.add_argument("--workers", type=_non_negative_int, default=None,
                    help="Dask LocalCluster workers (default: the cores); 0 = in this process")
     p.add_argument("--scheduler", default=None, metavar="ADDR", help="an existing Dask scheduler, tcp://HOST:PORT")
+    p.add_argument("--processes", action="store_true",
+                   help="LocalCluster workers as processes (default: threads in this process; the compiled "
+                        "flight releases the GIL, so threads use every core without a process start)")
     p.add_argument("--seed", type=int, default=None, help="default: dispersion.seed, else mission.seed")
     p.add_argument("--until", type=_fraction, default=None, metavar="REL",
                    help="stop once the 95 %% half-widths of mean apogee and mean range are below REL x the mean")

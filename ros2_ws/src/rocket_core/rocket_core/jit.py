@@ -59,7 +59,8 @@ def _configure_cache(extra_files=()):
 
 
 def compiled(fn, extra_files=()):
-    """numba ``njit(cache=True)`` of a kernel, with every kernel it calls compiled alike."""
+    """numba ``njit(cache=True, nogil=True)`` of a kernel, with every kernel it calls compiled alike (nogil:
+    threads fly flights in parallel in one process)."""
     import numba
     key = id(fn)
     if key in _COMPILED:
@@ -73,6 +74,6 @@ def compiled(fn, extra_files=()):
             g[name] = compiled(v)
     twin = types.FunctionType(fn.__code__, g, fn.__name__, fn.__defaults__, fn.__closure__)
     twin.__qualname__, twin.__module__, twin.__doc__ = fn.__qualname__, fn.__module__, fn.__doc__
-    out = numba.njit(cache=True, fastmath=False)(twin)
+    out = numba.njit(cache=True, fastmath=False, nogil=True)(twin)
     _COMPILED[key] = out
     return out

@@ -1,7 +1,10 @@
 """The Monte Carlo engine: batches of dispersed flights as Dask tasks.
 
-A ``LocalCluster`` (one single-threaded worker process per core) by default, or an
-existing cluster at ``scheduler``; ``workers = 0`` flies in this process without Dask.
+A ``LocalCluster`` of one worker per core by default, or an existing cluster at
+``scheduler``; ``workers = 0`` flies in this process without Dask. The local workers are
+threads of this process (the compiled flight runs with the GIL released, so they use every
+core, and the cluster starts in well under a second instead of seconds for worker
+processes that import and load everything again); ``processes=True`` makes them processes.
 Batches of ``batch_size`` flights are the unit of work; each worker builds the mission's
 models once (cached per process) and keeps only one result row per flight. With
 ``until`` set, batches are submitted a few at a time and the run stops once the 95 %
@@ -113,7 +116,8 @@ def touchdown_range(results: dict, cfg) -> np.ndarray:
 
 def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None, workers: int | None = None,
                     scheduler: str | None = None, seed: int | None = None, until: float | None = None,
-                    batch_size: int | None = None, progress: bool = True, keep_traces: int = 0) -> MonteCarloRun:
+                    batch_size: int | None = None, progress: bool = True, keep_traces: int = 0,
+                    processes: bool = False) -> MonteCarloRun:
     """Fly a dispersed Monte Carlo run of a mission; see the module docstring."""
     disp = cfg.dispersion
     if sampler is not None:
@@ -186,16 +190,19 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
         cluster = None
         if scheduler is None:
             n_workers = workers or os.cpu_count() or 1
-            cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                                   silence_logs=logging.ERROR,
-                                   env={"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"})
+            env = {} if not processes else {"env": {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
+                                                     "MKL_NUM_THREADS": "1"}}
+            cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=processes,
+                                   dashboard_address=None, scheduler_kwargs={"dashboard": False},
+                                   silence_logs=logging.ERROR, **env)
             client = Client(cluster)
         else:
             client = Client(scheduler)
             n_workers = len(client.scheduler_info().get("workers", {}))
         try:
             cfg_f = client.scatter(cfg, broadcast=True)
-            client.run(_prepare, cfg)            # every worker imports, builds and loads the kernel now
+            if cluster is None or processes:      # (worker threads share this process's warm model)
+                client.run(_prepare, cfg)        # every worker imports, builds and loads the kernel now
             start_s = time.perf_counter() - t_start
             t0 += start_s                         # the one-off start is reported on its own, as the warm-up
             in_flight = max(2, 2 * max(n_workers, 1)) if until is not None else len(starts)
