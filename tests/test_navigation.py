@@ -15,7 +15,11 @@ from rocket_virtual_sensor import evaluation as ev
 
 @pytest.fixture(scope="module")
 def flight(default_cfg):
-    """The nominal flight through the evaluation command's live path, with the samples the tests read."""
+    """The nominal flight through the evaluation command's live path, with the samples the tests read,
+    to 60 s: the boost, the GNSS outage (speed over 515 m/s) and its reacquisition, apogee (39 s) and
+    the start of the descent (the rest of the descent, 237 s under the parachutes, would add four times the steps)."""
+    from rocket_core.config_tools import with_fields
+    default_cfg = with_fields(default_cfg, "mission", max_time_s=60.0)
     m = Models(default_cfg)
     rec = dict(speed=[], imu=[], gnss=[])
 
