@@ -37,7 +37,7 @@ def export_vehicle(cfg, path: Path):
     from rocket_dynamics.mass import combine
     from rocket_dynamics.model import DynamicsModel
     dyn = DynamicsModel(cfg)
-    aero = AeroModel(cfg, dyn.mass)
+    aero = AeroModel.from_config(cfg, dyn.mass)
     v, m = cfg.vehicle, cfg.vehicle.motor
     parts = [p for p in dyn.mass.breakdown() if p.name != "motor_hardware"]
     mp = combine(parts)

@@ -15,7 +15,7 @@ class AeroNode(Participant):
     def __init__(self):
         super().__init__("aero")
         mass = MassModel.from_config(self.cfg)
-        self.model = AeroModel(self.cfg, mass)
+        self.model = AeroModel.from_config(self.cfg, mass)
         self.elastic, self.es = aeroelastic.build(self.cfg, mass)
 
     def on_step(self, step, msgs):

@@ -27,21 +27,29 @@ def build_database(cfg, mass_model):
 
 
 class AeroModel:
-    """Aerodynamic forces and moments about the CG, with the coefficient set for dynamics.
+    """Aerodynamic forces and moments about the CG, with the coefficient set for dynamics (a lookup:
+    no state).
 
     Parameters
     ----------
-    cfg : MissionConfig
-    mass_model : MassModel (only for generating the database)
+    aero_cfg : the ``aero`` section (surface roughness, Reynolds correction)
+    length_m : vehicle length (the Reynolds number's length) [m]
+    database : AeroDatabase
     """
 
-    def __init__(self, cfg, mass_model, database=None):
-        self.db = database if database is not None else build_database(cfg, mass_model)
+    @classmethod
+    def from_config(cls, cfg, mass_model, database=None) -> "AeroModel":
+        """The aero model of a mission: the database it names (generated with the mass model when
+        'generated') unless one is given."""
+        db = database if database is not None else build_database(cfg, mass_model)
+        return cls(cfg.aero, cfg.vehicle.length_m, db)
+
+    def __init__(self, aero_cfg, length_m: float, database):
+        self.db = database
         self.lookup = CoefficientLookup(self.db)
-        self.clamped_steps = 0
-        self.length = cfg.vehicle.length_m
-        self.rel_rough = cfg.aero.surface_roughness_m / self.length
-        self.reynolds = cfg.aero.reynolds_correction and all(k in self.db.tables for k in ("ca_friction", "cf_ref"))
+        self.length = length_m
+        self.rel_rough = aero_cfg.surface_roughness_m / self.length
+        self.reynolds = aero_cfg.reynolds_correction and all(k in self.db.tables for k in ("ca_friction", "cf_ref"))
 
     def kernel_params(self) -> tuple:
         """The database and reference numbers :func:`coefficient_set` takes before the flight condition."""
@@ -68,8 +76,6 @@ class AeroModel:
         """Loads at the published state of step k."""
         va = air_velocity_body(state.q_body_to_ned, state.velocity_ned, env)
         f, m, c, speed, q = self.evaluate(va, env.air_rates(state.omega_body), state.mass, state.thrust, env)
-        if c.mach_clamped:
-            self.clamped_steps += 1
         return AeroOutput(state.t, state.step, f, m, speed, q, c)
 
 

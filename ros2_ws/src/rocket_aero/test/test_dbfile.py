@@ -48,8 +48,8 @@ def test_saved_file_loads_back_to_the_same_lookups(tmp_path, generated):
 
 def test_override_changes_exactly_that_coefficient(tmp_path, generated):
     cfg, mm, db = generated
-    base = AeroModel(cfg, mm, db)
-    over = AeroModel(cfg, mm, apply_overrides(db, [override_file(tmp_path, "cmq", -500.0)]))
+    base = AeroModel.from_config(cfg, mm, db)
+    over = AeroModel.from_config(cfg, mm, apply_overrides(db, [override_file(tmp_path, "cmq", -500.0)]))
     rng = np.random.default_rng(5)
     fields = [f for f in base.coefficients(1.0, 0.01, 0.0, 30.0, True)._fields]
     for _ in range(200):
@@ -109,6 +109,6 @@ def test_axis_order_in_the_file_is_honoured(tmp_path):
 def test_a_user_table_clamping_in_mach_is_counted(tmp_path, generated):
     cfg, mm, db = generated
     # a CFD damping table that stops at Mach 1.2: above it the lookup clamps, and says so
-    over = AeroModel(cfg, mm, apply_overrides(db, [override_file(tmp_path, "cmq", -900.0, mach=(0.3, 0.8, 1.2))]))
+    over = AeroModel.from_config(cfg, mm, apply_overrides(db, [override_file(tmp_path, "cmq", -900.0, mach=(0.3, 0.8, 1.2))]))
     assert over.coefficients(1.5, 0.01, 0.0, 30.0, True).mach_clamped
     assert not over.coefficients(1.0, 0.01, 0.0, 30.0, True).mach_clamped

@@ -113,7 +113,7 @@ def test_zero_incidence_drag_in_expected_range(gen):
 def test_skin_friction_follows_the_flight_reynolds_number(gen):
     """C_A's friction part is rescaled from the tables' sea-level Reynolds number to the flight's."""
     from rocket_aero.model import AeroModel
-    model = AeroModel(gen.cfg, gen.mass_model, gen.build())
+    model = AeroModel.from_config(gen.cfg, gen.mass_model, gen.build())
     m = 0.5
     rel = 20e-6 / 2.941
     # reference: sea level at Mach 0.5 is above the critical Reynolds number 51 (Rs/L)^-1.039,

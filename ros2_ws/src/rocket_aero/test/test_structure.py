@@ -141,7 +141,7 @@ def test_rigid_rotation_is_an_incidence_change(vehicle):
     from rocket_core.types import AeroOutput
     cfg, mm, _ = vehicle
     ae = AeroelasticModel(cfg, mm)
-    aero_model = AeroModel(cfg, mm)
+    aero_model = AeroModel.from_config(cfg, mm)
     c = aero_model.coefficients(1.5, math.radians(2.0), math.radians(1.0), mm.at(2.0).mass, True)
     delta = 1e-3
     r = ae.structure.beam.rigid_vectors()[:, 1]        # w = s, w' = 1: tail down, nose up

@@ -28,7 +28,7 @@ class Models:
         self.cfg = cfg
         self.dynamics = DynamicsModel(cfg)
         self.environment = EnvironmentModel.from_config(cfg)
-        self.aero = AeroModel(cfg, self.dynamics.mass)
+        self.aero = AeroModel.from_config(cfg, self.dynamics.mass)
         self.aeroelastic = AeroelasticModel(cfg, self.dynamics.mass)
         self.recovery = RecoveryModel(cfg.recovery)
         self.sensor = SensorModel(cfg, self.dynamics.earth.omega,

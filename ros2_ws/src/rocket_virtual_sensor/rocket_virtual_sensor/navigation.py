@@ -421,7 +421,7 @@ def build_navigation(cfg, earth, mass_model=None, aero_model=None):
     if cfg.sensors.navigation.use_model:
         if aero_model is None:
             from rocket_aero.model import AeroModel
-            aero_model = AeroModel(cfg, mass_model)
+            aero_model = AeroModel.from_config(cfg, mass_model)
         model_f = model_specific_force(mass_model, aero_model)
     lever = imu_to_cg(cfg, mass_model)
 

@@ -72,7 +72,7 @@ class BatchModel:
         check_supported(cfg)
         self.cfg = cfg
         dyn = models.dynamics if models is not None else DynamicsModel(cfg)
-        aero = models.aero if models is not None else AeroModel(cfg, dyn.mass)
+        aero = models.aero if models is not None else AeroModel.from_config(cfg, dyn.mass)
         env = models.environment if models is not None else EnvironmentModel.from_config(cfg)
         rec = models.recovery if models is not None else RecoveryModel(cfg.recovery)
         self.dynamics = dyn
