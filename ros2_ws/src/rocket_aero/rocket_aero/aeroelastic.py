@@ -69,7 +69,7 @@ class ElasticState:
 
 def build(cfg, mass_model) -> tuple:
     """(AeroelasticModel, its initial ElasticState) of a mission config."""
-    model = AeroelasticModel(cfg, mass_model)
+    model = AeroelasticModel.from_config(cfg, mass_model)
     return model, model.initial_state()
 
 
@@ -81,25 +81,31 @@ class AeroelasticModel:
 
     Parameters
     ----------
-    cfg : MissionConfig
+    structure : the ``structure`` section (modes, basis, damping, coupling)
+    vehicle, aero : the ``vehicle`` and ``aero`` sections (the beam, the load shapes' generator)
+    dt : exchange step [s]
     mass_model : MassModel
-    mach_points : Mach points of the load shapes (default: the config's database points)
+    mach_points : Mach points of the load shapes (default: the aero section's database points)
     """
 
-    def __init__(self, cfg, mass_model, mach_points=None):
-        sc = cfg.structure
+    @classmethod
+    def from_config(cls, cfg, mass_model, mach_points=None) -> "AeroelasticModel":
+        return cls(cfg.structure, cfg.vehicle, cfg.aero, cfg.mission.exchange_step_s, mass_model, mach_points)
+
+    def __init__(self, structure, vehicle, aero, dt, mass_model, mach_points=None):
+        sc = structure
         self.enabled = sc.enabled
         self.coupling = sc.coupling if sc.enabled else "none"
-        self.dt = cfg.mission.exchange_step_s
+        self.dt = dt
         self.mass_model = mass_model
         if not self.enabled:
             return
-        self.structure = st = VehicleStructure(cfg, mass_model)
+        self.structure = st = VehicleStructure(vehicle, sc, mass_model)
         p0 = mass_model.motor.propellant_mass_kg
         self.modes = TimeVaryingModes(st, sc.modes, sc.basis_size, np.linspace(p0, 0.0, sc.snapshots))
         self.integrator = ModalIntegrator(self.modes, sc.damping_ratio)
-        gen = Generator(cfg, mass_model)
-        self.shapes = LoadShapes(gen, mach_points if mach_points is not None else cfg.aero.mach_points)
+        gen = Generator(vehicle, aero, mass_model)
+        self.shapes = LoadShapes(gen, mach_points if mach_points is not None else aero.mach_points)
         beam, b = st.beam, self.modes.basis
         sh = self.shapes
         s_st = sh.stations

@@ -161,13 +161,18 @@ class Generator:
 
     Parameters
     ----------
-    cfg : MissionConfig
+    vehicle : the ``vehicle`` section (outline, fins, motor case, rail buttons)
+    aero : the ``aero`` section (grid, roughness, options)
     mass_model : MassModel, used for the CG at each of the mass points.
     """
 
-    def __init__(self, cfg, mass_model):
-        self.cfg = cfg
-        v = cfg.vehicle
+    @classmethod
+    def from_config(cls, cfg, mass_model) -> "Generator":
+        return cls(cfg.vehicle, cfg.aero, mass_model)
+
+    def __init__(self, vehicle, aero, mass_model):
+        self.vehicle, self.aero = vehicle, aero
+        v = vehicle
         self.out = Outline.from_vehicle(v)
         self.fins = FinPlanform.from_vehicle(v)
         self.d = v.body.diameter_m
@@ -287,7 +292,7 @@ class Generator:
 
     def friction(self, m):
         """(C_f, skin-friction drag on A_ref) at Mach m and the tables' reference Reynolds number."""
-        cf = skin_friction(self.reference_reynolds(m), m, self.cfg.aero.surface_roughness_m / self.out.length)
+        cf = skin_friction(self.reference_reynolds(m), m, self.aero.surface_roughness_m / self.out.length)
         return cf, cf * self._friction_area
 
     def drag0(self, m, power_on: bool):
@@ -297,7 +302,7 @@ class Generator:
         cd_nose = nose_pressure_cd(m, o.nose_length / self.d)
         a_base = math.pi * o.aft_radius ** 2
         if power_on:
-            a_base = max(a_base - math.pi * self.cfg.vehicle.motor.case_radius_m ** 2, 0.0)
+            a_base = max(a_base - math.pi * self.vehicle.motor.case_radius_m ** 2, 0.0)
         cd_base = base_cd(m) * a_base / a_ref
         # boattail pressure drag (gamma_b = l / (d1 - d2))
         dd = 2 * (o.radius - o.aft_radius)
@@ -315,7 +320,7 @@ class Generator:
             beta = math.sqrt(max(m * m - 1.0, 1.2 ** 2 - 1.0))
             ramp = min((m - 1.0) / 0.2, 1.0)
             cd_wave = ramp * 4.0 * (f.thickness / f.mac) ** 2 / beta * f.count * f.area / a_ref
-        rb = self.cfg.vehicle.rail_buttons
+        rb = self.vehicle.rail_buttons
         ratio = rb.height_m / rb.diameter_m
         cd_buttons = (max(1.3 - 0.3 * ratio, 1.0) * stagnation_cd(m) * rb.count * rb.diameter_m * rb.height_m / a_ref)
         return cd_fric + cd_nose + cd_base + cd_bt + cd_fin_le + cd_fin_te + cd_wave + cd_buttons
@@ -353,7 +358,7 @@ class Generator:
 
     # ------------------------------------------------------------------ database
     def build(self) -> AeroDatabase:
-        ac = self.cfg.aero
+        ac = self.aero
         mach = np.array(ac.mach_points, dtype=float)
         inc = np.radians(np.array(ac.alpha_points_deg, dtype=float))
         mm = self.mass_model

@@ -22,7 +22,7 @@ def build_database(cfg, mass_model):
     if cfg.aero.database != "generated":
         db = load_database(cfg.resolve(cfg.aero.database))
     else:
-        db = Generator(cfg, mass_model).build()
+        db = Generator.from_config(cfg, mass_model).build()
     return apply_overrides(db, [cfg.resolve(p) for p in cfg.aero.override_files])
 
 

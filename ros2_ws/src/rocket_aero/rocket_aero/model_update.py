@@ -32,7 +32,7 @@ class FitResult:
 
 def frequencies(cfg, mass_model, values: dict, count: int, propellant_kg=None):
     """First `count` elastic frequencies [Hz] with the given parameter values."""
-    st = VehicleStructure(cfg, mass_model, joint_stiffness=values.get("joint_stiffness"),
+    st = VehicleStructure.from_config(cfg, mass_model, joint_stiffness=values.get("joint_stiffness"),
                           modulus_scale=values.get("modulus_scale"))
     mp = mass_model.motor.propellant_mass_kg if propellant_kg is None else propellant_kg
     f, _ = st.modes(mp, count)

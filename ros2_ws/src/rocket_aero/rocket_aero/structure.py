@@ -221,7 +221,7 @@ class VehicleStructure:
 
     Parameters
     ----------
-    cfg : MissionConfig
+    vehicle, structure : the ``vehicle`` and ``structure`` sections
     mass_model : MassModel (fins, components, motor: the same parts as the rigid-body model)
     element_size, modulus_scale, joint_stiffness : overrides of the config (for studies and
         model updating); joint_stiffness replaces every joint's stiffness.
@@ -229,10 +229,14 @@ class VehicleStructure:
         payload value as printed (which the config refuses as impossible for its dimensions).
     """
 
-    def __init__(self, cfg, mass_model, element_size=None, modulus_scale=None, joint_stiffness=None,
+    @classmethod
+    def from_config(cls, cfg, mass_model, **overrides) -> "VehicleStructure":
+        """The structure of a mission config (its vehicle and structure sections), with study overrides."""
+        return cls(cfg.vehicle, cfg.structure, mass_model, **overrides)
+
+    def __init__(self, vehicle, structure, mass_model, element_size=None, modulus_scale=None, joint_stiffness=None,
                  rotary_overrides=None):
-        v, sc = cfg.vehicle, cfg.structure
-        self.cfg = cfg
+        v, sc = vehicle, structure
         self.outline = out = Outline.from_vehicle(v)
         self.length = out.length
         self.element_size = element_size or sc.element_size_m

@@ -18,7 +18,7 @@ CONFIG = Path(__file__).resolve().parents[2] / "rocket_bringup" / "config" / "ad
 @pytest.fixture(scope="module")
 def generated(mission):
     cfg, mm = mission
-    return cfg, mm, Generator(cfg, mm).build()
+    return cfg, mm, Generator.from_config(cfg, mm).build()
 
 
 def override_file(tmp_path, name, value, mach=(0.0, 1.0, 3.0), masses=(20.0, 40.0)):

@@ -9,7 +9,7 @@ from rocket_aero.supersonic import fin_supersonic_slope
 
 @pytest.fixture(scope="module")
 def gen(mission):
-    return Generator(*mission)
+    return Generator.from_config(*mission)
 
 
 def test_nose_normal_force_slope_is_two_per_radian(gen):
@@ -113,7 +113,7 @@ def test_zero_incidence_drag_in_expected_range(gen):
 def test_skin_friction_follows_the_flight_reynolds_number(gen):
     """C_A's friction part is rescaled from the tables' sea-level Reynolds number to the flight's."""
     from rocket_aero.model import AeroModel
-    model = AeroModel.from_config(gen.cfg, gen.mass_model, gen.build())
+    model = AeroModel(gen.aero, gen.vehicle.length_m, gen.build())
     m = 0.5
     rel = 20e-6 / 2.941
     # reference: sea level at Mach 0.5 is above the critical Reynolds number 51 (Rs/L)^-1.039,

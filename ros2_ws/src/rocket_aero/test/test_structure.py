@@ -15,7 +15,7 @@ from rocket_core.config_tools import with_fields
 @pytest.fixture(scope="module")
 def vehicle(mission):
     cfg, mm = mission
-    return cfg, mm, VehicleStructure(cfg, mm)
+    return cfg, mm, VehicleStructure.from_config(cfg, mm)
 
 
 def test_uniform_free_free_beam_matches_the_analytic_frequencies():
@@ -140,7 +140,7 @@ def test_rigid_rotation_is_an_incidence_change(vehicle):
     from rocket_aero.model import AeroModel
     from rocket_core.types import AeroOutput
     cfg, mm, _ = vehicle
-    ae = AeroelasticModel(cfg, mm)
+    ae = AeroelasticModel.from_config(cfg, mm)
     aero_model = AeroModel.from_config(cfg, mm)
     c = aero_model.coefficients(1.5, math.radians(2.0), math.radians(1.0), mm.at(2.0).mass, True)
     delta = 1e-3

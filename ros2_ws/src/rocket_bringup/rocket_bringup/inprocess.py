@@ -26,12 +26,12 @@ class Models:
 
     def __init__(self, cfg):
         self.cfg = cfg
-        self.dynamics = DynamicsModel(cfg)
+        self.dynamics = DynamicsModel.from_config(cfg)
         self.environment = EnvironmentModel.from_config(cfg)
         self.aero = AeroModel.from_config(cfg, self.dynamics.mass)
-        self.aeroelastic = AeroelasticModel(cfg, self.dynamics.mass)
+        self.aeroelastic = AeroelasticModel.from_config(cfg, self.dynamics.mass)
         self.recovery = RecoveryModel(cfg.recovery)
-        self.sensor = SensorModel(cfg, self.dynamics.earth.omega,
+        self.sensor = SensorModel.from_config(cfg, self.dynamics.earth.omega,
                                   build_navigation(cfg, self.dynamics.earth, self.dynamics.mass, self.aero))
 
 

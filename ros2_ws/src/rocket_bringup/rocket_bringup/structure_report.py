@@ -36,7 +36,7 @@ def mesh_convergence(cfg, mm):
     rows = []
     for size in MESH_SIZES_M:
         t0 = time.perf_counter()
-        st = VehicleStructure(cfg, mm, element_size=size)
+        st = VehicleStructure.from_config(cfg, mm, element_size=size)
         f, _ = st.modes(p0, 5)
         rows.append(dict(element_size_mm=1000 * size, elements=len(st.beam.nodes) - 1, dofs=st.beam.ndof,
                          frequencies_hz=[round(float(v), 4) for v in f],
@@ -52,7 +52,7 @@ def table13(cfg, mm):
     out = {}
     for label, over in (("payload inertia from its dimensions", None),
                         ("payload inertia as printed (176.04 kg m^2)", {"payload": PAPER_TABLE9_PAYLOAD_IYY})):
-        st = VehicleStructure(cfg, mm, rotary_overrides=over)
+        st = VehicleStructure.from_config(cfg, mm, rotary_overrides=over)
         full, _ = st.modes(p0, 3)
         burn, _ = st.modes(0.0, 3)
         payload = next(p for p in st.point_masses if p.name == "payload")
@@ -65,7 +65,7 @@ def table13(cfg, mm):
 
 def svd_study(cfg, mm, out_dir, plt):
     sc = cfg.structure
-    st = VehicleStructure(cfg, mm)
+    st = VehicleStructure.from_config(cfg, mm)
     p0 = mm.motor.propellant_mass_kg
     tv = TimeVaryingModes(st, sc.modes, sc.basis_size, np.linspace(p0, 0.0, sc.snapshots))
     masses = np.linspace(p0, 0.0, 41)

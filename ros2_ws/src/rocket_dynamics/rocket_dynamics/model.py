@@ -165,37 +165,48 @@ class HeldLoads:
 
 def build(cfg) -> tuple:
     """(DynamicsModel, its initial DynState: at rest on the rail at ignition) of a mission config."""
-    model = DynamicsModel(cfg)
+    model = DynamicsModel.from_config(cfg)
     return model, model.initial_state()
 
 
 class DynamicsModel:
-    """6-DoF vehicle dynamics for one mission config (frozen once built; the state is ``DynState``).
+    """6-DoF vehicle dynamics (frozen once built; the state is ``DynState``).
 
     ``observe(state) -> VehicleState`` publishes step k; ``step(state, aero, recovery, environment)
     -> (state at k+1, events)`` (``advance``) integrates to k+1 with the loads of step k.
 
     Parameters
     ----------
-    cfg : MissionConfig
+    vehicle : the ``vehicle`` section (length, thrust misalignment)
+    launch : the ``launch`` section (site, rail)
+    mission : the ``mission`` section (exchange step, sub-steps, co-simulation scheme, max time)
+    earth : Wgs84Earth
+    mass : MassModel (with its motor)
     """
 
-    def __init__(self, cfg):
-        self.cfg = cfg
-        v = cfg.vehicle
-        self.mass = MassModel.from_config(cfg)
+    @classmethod
+    def from_config(cls, cfg) -> "DynamicsModel":
+        """The dynamics of a mission config: its vehicle, launch and mission sections, Earth and mass model."""
+        return cls(cfg.vehicle, cfg.launch, cfg.mission, earth_from_config(cfg), MassModel.from_config(cfg))
+
+    def __init__(self, vehicle, launch, mission, earth, mass):
+        v = vehicle
+        self.mass = mass
         self.motor = self.mass.motor
-        self.earth = earth_from_config(cfg)
-        self.dt = cfg.mission.exchange_step_s
-        self.n_sub = cfg.mission.integration_substeps
-        self.scheme = cfg.mission.co_simulation
+        self.earth = earth
+        self.dt = mission.exchange_step_s
+        self.n_sub = mission.integration_substeps
+        self.scheme = mission.co_simulation
+        self.max_time_s = mission.max_time_s
+        self.length = v.length_m
         dp = math.radians(v.motor.thrust_misalignment_pitch_deg)
         dy = math.radians(v.motor.thrust_misalignment_yaw_deg)
         self.thrust_dir = (math.cos(dp) * math.cos(dy), math.cos(dp) * math.sin(dy), -math.sin(dp))
         self.nozzle_x = v.length_m
-        la = cfg.launch
+        la = launch
         self.lat0, self.lon0 = math.radians(la.latitude_deg), math.radians(la.longitude_deg)
         self.h_ground = la.altitude_m
+        self.rail_length = la.rail_length_m
         self.c_en0 = frames.dcm_ned_to_ecef(self.lat0, self.lon0)
         self.rail, self.y0 = self.launch(la.elevation_deg, la.azimuth_deg)
 
@@ -208,12 +219,12 @@ class DynamicsModel:
         q_rail_ned = frames.quat_from_euler(0.0, el, az)
         axis_ned = (math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), -math.sin(el))
         axis = frames.rotate(self.c_en0, axis_ned)
-        lift = self.cfg.vehicle.length_m - self.mass.at(0.0).x_cg
+        lift = self.length - self.mass.at(0.0).x_cg
         site = frames.geodetic_to_ecef(self.lat0, self.lon0, self.h_ground)
         r0 = tuple(s + lift * a for s, a in zip(site, axis))
         q_be = frames.quat_mul(frames.dcm_to_quat(self.c_en0), q_rail_ned)
         omega_b = frames.rotate_t(frames.quat_to_dcm(q_be), (0.0, 0.0, self.earth.omega))
-        return Rail(r0, axis, self.cfg.launch.rail_length_m), r0 + (0.0, 0.0, 0.0) + tuple(q_be) + tuple(omega_b)
+        return Rail(r0, axis, self.rail_length), r0 + (0.0, 0.0, 0.0) + tuple(q_be) + tuple(omega_b)
 
     # ------------------------------------------------------------------ helpers
     def mass_at(self, t):
@@ -331,4 +342,4 @@ class DynamicsModel:
             phase=self.phase(s))
 
     def finished(self, s: DynState) -> bool:
-        return s.landed or s.t >= self.cfg.mission.max_time_s - 1e-9
+        return s.landed or s.t >= self.max_time_s - 1e-9

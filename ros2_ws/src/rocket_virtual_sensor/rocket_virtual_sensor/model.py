@@ -186,26 +186,38 @@ class GnssReceiver:
 
 
 class SensorModel:
-    """All virtual sensors of one mission config (and the navigation filters when enabled)."""
+    """All virtual sensors of one mission (and the navigation filters when enabled).
 
-    def __init__(self, cfg, earth_omega: float, navigation=None):
-        """navigation: callable(first state, this model) -> Navigator (build_navigation), or None."""
-        s = cfg.sensors
-        self.cfg = cfg
+    Parameters
+    ----------
+    sensors : the ``sensors`` section
+    dt : exchange step [s]
+    seed : mission seed (the sensors' random streams)
+    launch : the ``launch`` section (the site: the local frame of the solutions)
+    earth_omega : Earth's rotation rate [rad/s] (the gyros sense it)
+    navigation : callable(first state, this model) -> Navigator (build_navigation), or None
+    """
+
+    @classmethod
+    def from_config(cls, cfg, earth_omega: float, navigation=None) -> "SensorModel":
+        return cls(cfg.sensors, cfg.mission.exchange_step_s, cfg.mission.seed, cfg.launch, earth_omega, navigation)
+
+    def __init__(self, sensors, dt: float, seed: int, launch, earth_omega: float, navigation=None):
+        s = sensors
         self.imu_cfg, self.gnss_cfg, self.baro_cfg, self.mag_cfg = s.imu, s.gnss, s.baro, s.mag
-        self.dt = dt = cfg.mission.exchange_step_s
+        self.dt = dt
         self.n_imu = int(round(s.imu.rate_hz * dt))
-        self.accel = InertialTriad(s.imu.accel, s.imu.rate_hz, stream(cfg.mission.seed, "virtual_sensor/accel"))
-        self.gyro = InertialTriad(s.imu.gyro, s.imu.rate_hz, stream(cfg.mission.seed, "virtual_sensor/gyro"))
+        self.accel = InertialTriad(s.imu.accel, s.imu.rate_hz, stream(seed, "virtual_sensor/accel"))
+        self.gyro = InertialTriad(s.imu.gyro, s.imu.rate_hz, stream(seed, "virtual_sensor/gyro"))
         self.gnss_every = every_steps(s.gnss.rate_hz, dt)
         self.baro_every = every_steps(s.baro.rate_hz, dt)
         self.mag_every = every_steps(s.mag.rate_hz, dt)
-        self.rng_gnss = stream(cfg.mission.seed, "virtual_sensor/gnss")
-        self.rng_baro = stream(cfg.mission.seed, "virtual_sensor/baro")
-        self.rng_mag = stream(cfg.mission.seed, "virtual_sensor/mag")
+        self.rng_gnss = stream(seed, "virtual_sensor/gnss")
+        self.rng_baro = stream(seed, "virtual_sensor/baro")
+        self.rng_mag = stream(seed, "virtual_sensor/mag")
         self.receiver = GnssReceiver(s.gnss)
         self.pending = []              # GNSS fixes waiting for their latency
-        la = cfg.launch
+        la = launch
         self.lat0, self.lon0 = math.radians(la.latitude_deg), math.radians(la.longitude_deg)
         self.local = LocalFrame(self.lat0, self.lon0, la.altitude_m)
         self.omega = earth_omega

@@ -121,7 +121,8 @@ class Navigator:
 
     Parameters
     ----------
-    cfg : MissionConfig
+    sensors : the ``sensors`` section (IMU, GNSS, barometer, magnetometer, navigation)
+    dt : exchange step [s]
     earth : rocket_core.earth model (gravitation)
     model_specific_force : callable(t, speed, height) -> axial specific force [m/s^2], or None
     pad : (position_ecef, c_be_flu) of the vehicle on the rail at t = 0 (the surveyed pad and
@@ -131,11 +132,11 @@ class Navigator:
 
     N = 21
 
-    def __init__(self, cfg, earth, pad, rng, model_specific_force=None, lever=None, field_ned=None):
-        s = cfg.sensors
+    def __init__(self, sensors, dt, earth, pad, rng, model_specific_force=None, lever=None, field_ned=None):
+        s = sensors
         self.nav = s.navigation
         self.imu_dt = 1.0 / s.imu.rate_hz
-        self.every = every_steps(s.navigation.rate_hz, cfg.mission.exchange_step_s)
+        self.every = every_steps(s.navigation.rate_hz, dt)
         self.model_f = model_specific_force if s.navigation.use_model else None
         self.range_a = s.imu.accel.range
         ac, gc = s.imu.accel, s.imu.gyro
@@ -167,7 +168,7 @@ class Navigator:
         P[18:21, 18:21] = np.eye(3) * max(gc.bias_turn_on_sigma, 1e-6) ** 2
         self.P = P
         # (t, p, v) of the EKF's nominal state over the GNSS latency and a margin
-        self.history = deque(maxlen=int(s.gnss.latency_s / cfg.mission.exchange_step_s) + 5)
+        self.history = deque(maxlen=int(s.gnss.latency_s / dt) + 5)
         self.gnss_var = (s.gnss.horizontal_sigma_m ** 2, s.gnss.vertical_sigma_m ** 2, s.gnss.velocity_sigma_mps ** 2)
         self.baro_cfg = s.baro
         self._baro_table = None
@@ -426,6 +427,6 @@ def build_navigation(cfg, earth, mass_model=None, aero_model=None):
     lever = imu_to_cg(cfg, mass_model)
 
     def make(state, model):
-        return Navigator(cfg, earth, pad_from_state(state, lever(state.t)),
+        return Navigator(cfg.sensors, cfg.mission.exchange_step_s, earth, pad_from_state(state, lever(state.t)),
                          stream(cfg.mission.seed, "virtual_sensor/alignment"), model_f, lever, model.field_ned)
     return make

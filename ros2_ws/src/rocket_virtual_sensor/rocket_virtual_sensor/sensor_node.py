@@ -17,7 +17,7 @@ class SensorNode(Participant):
     def __init__(self):
         super().__init__("virtual_sensor")
         earth = earth_from_config(self.cfg)
-        self.model = SensorModel(self.cfg, earth.omega, build_navigation(self.cfg, earth))
+        self.model = SensorModel.from_config(self.cfg, earth.omega, build_navigation(self.cfg, earth))
 
     def on_step(self, step, msgs):
         state = cv.state_from_msg(msgs["state"], self.dt)

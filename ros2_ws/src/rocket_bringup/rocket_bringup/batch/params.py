@@ -71,7 +71,7 @@ class BatchModel:
     def __init__(self, cfg, models=None):
         check_supported(cfg)
         self.cfg = cfg
-        dyn = models.dynamics if models is not None else DynamicsModel(cfg)
+        dyn = models.dynamics if models is not None else DynamicsModel.from_config(cfg)
         aero = models.aero if models is not None else AeroModel.from_config(cfg, dyn.mass)
         env = models.environment if models is not None else EnvironmentModel.from_config(cfg)
         rec = models.recovery if models is not None else RecoveryModel(cfg.recovery)
