@@ -10,7 +10,7 @@ ENVSH := source $(VENV)/bin/activate && export AMENT_PREFIX_PATH=$(CURDIR)/$(VEN
 RUNSH := source $(VENV)/bin/activate && source $(WS)/install/setup.sh
 CONFIG ?= $(WS)/src/rocket_bringup/config/ad_astra_ii.yaml
 
-.PHONY: setup build run fly mc test test-fast bench bench-mc clean
+.PHONY: setup build run fly mc test test-fast bench bench-mc bench-paced clean
 
 setup: $(STAMP)
 $(STAMP): requirements/ros.txt requirements/python.txt requirements/no-deps.txt tools/setup_venv.sh
@@ -41,6 +41,9 @@ bench: $(BUILD)
 
 bench-mc: $(BUILD)
 	$(RUNSH) && python bench/bench_monte_carlo.py --flights 100 1000 --rocketpy-loop 100 --rocketpy-mc 20
+
+bench-paced: $(BUILD)
+	$(RUNSH) && python bench/bench_paced.py --seconds 60
 
 clean:
 	rm -rf $(WS)/build $(WS)/install $(WS)/log

@@ -262,3 +262,22 @@ def test_sensor_stamps_are_sim_time_plus_latency(nominal):
     for log_ns, st in stamps["/gnss/fix"]:
         assert (st - 50_000_000) % 100_000_000 == 0          # epoch (10 Hz) + 50 ms latency
         assert log_ns == st                                   # published when the latency has passed
+
+
+def test_paced_run_holds_the_wall_clock_and_reports_lateness(tmp_path):
+    """--real-time-factor 1 over a 4 s flight: the dynamics node's own count of sim time against wall time
+    from step 0 (its last progress line) is 1 within 3 %, where as fast as possible runs at several times
+    real time; the summary names the factor and the late steps; a piped stdout gets plain progress lines."""
+    from rocket_core.pacing import parse_progress
+    cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
+                         tmp_path / "paced.yaml", {"mission.name": "paced", "mission.max_time_s": 4.0}).resolve()
+    p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "run", "--config", str(cfg), "--runs-dir",
+                        str(tmp_path / "runs"), "--domain-id", "187", "--real-time-factor", "1"],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    last = parse_progress((tmp_path / "runs" / "paced" / "logs" / "dynamics.log").read_text(errors="replace"))
+    assert last["t_s"] == pytest.approx(4.0) and last["rtf"] == pytest.approx(1.0, rel=0.03)
+    assert "Paced at (x real time)" in p.stdout and "Steps late" in p.stdout
+    assert "progress: t =" in p.stdout and "\r" not in p.stdout and "\x1b" not in p.stdout
+    flight = flight_from_mcap(tmp_path / "runs" / "paced" / "paced.mcap")
+    assert flight.real_time_factor == 1.0 and flight.late_steps >= 0

@@ -9,7 +9,7 @@ from rosbags.highlevel import AnyReader
 from rocket_core.results import RowRecorder
 from rocket_core.types import FlightEvent
 
-TOPICS = ("/rocket/state", "/rocket/aero_loads", "/rocket/events", "/imu/data")
+TOPICS = ("/rocket/state", "/rocket/aero_loads", "/rocket/events", "/imu/data", "/lockstep/status")
 
 
 def stamp_s(h) -> float:
@@ -25,6 +25,7 @@ def flight_from_mcap(path: Path, accel_range: float | None = None):
     """
     states, aeros, events = {}, {}, []
     saturated = 0
+    pacing = {}
     with AnyReader([Path(path)]) as reader:
         conns = [c for c in reader.connections if c.topic in TOPICS]
         for conn, _, raw in reader.messages(connections=conns):
@@ -37,6 +38,10 @@ def flight_from_mcap(path: Path, accel_range: float | None = None):
                 a = msg.linear_acceleration
                 if accel_range is not None and max(abs(a.x), abs(a.y), abs(a.z)) >= accel_range * (1 - 1e-9):
                     saturated += 1
+            elif conn.topic == "/lockstep/status":
+                if getattr(msg, "real_time_factor", 0.0) > 0.0:
+                    pacing = dict(real_time_factor=float(msg.real_time_factor), late_steps=int(msg.late_steps),
+                                  max_lateness_s=float(msg.max_lateness_s))
             else:
                 events.append(FlightEvent(msg.name, stamp_s(msg.header), msg.step, msg.value, msg.source_node,
                                           tuple(getattr(msg, "state", ()))))
@@ -56,7 +61,7 @@ def flight_from_mcap(path: Path, accel_range: float | None = None):
     final = tuple(last.position_ecef_m) + tuple(last.velocity_ecef_mps) + tuple(last.quaternion_body_to_ecef) + \
         tuple(last.omega_body_frd_radps)
     return rec.result(final_state=tuple(float(v) for v in final),
-                      imu_saturated_samples=saturated if accel_range is not None else -1)
+                      imu_saturated_samples=saturated if accel_range is not None else -1, **pacing)
 
 
 def topic_counts(path: Path) -> dict:

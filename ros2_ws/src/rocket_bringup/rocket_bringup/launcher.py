@@ -4,7 +4,9 @@ Each participant of the schedule runs as its own process from
 ``install/<pkg>/lib/<pkg>/<exe>``, on an isolated ROS domain with localhost discovery.
 The launcher validates the config before anything starts, stops the whole graph as
 soon as any node dies (naming it), forwards SIGINT for a clean stop, repairs the MCAP
-file if the recorder itself was killed, and writes the run summary.
+file if the recorder itself was killed, and writes the run summary. While the flight runs it
+shows the dynamics node's progress (sim time, real-time factor, phase): one line rewritten
+in place on a terminal, plain lines every ``PLAIN_EVERY_S`` otherwise.
 """
 from __future__ import annotations
 
@@ -17,6 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from rocket_core.config import ConfigError, load_config
+from rocket_core.pacing import parse_progress
 from rocket_core.schedule import EXECUTABLES, PARTICIPANTS, TOPICS
 
 from . import mcap_io
@@ -27,6 +30,55 @@ STOP_GRACE_S = 5.0
 # run at a lower CPU priority so that, on a 2-core machine, the critical chain is served
 # first; the one-step acknowledgement window bounds how far they can fall behind.
 NICE = {"recorder": 5, "virtual_sensor": 5}
+PLAIN_EVERY_S = 10.0
+
+
+class ProgressView:
+    """The run's progress from the dynamics node's log: in place on a terminal, else plain lines."""
+
+    def __init__(self, log_path: Path, stream=None, plain_every_s: float = PLAIN_EVERY_S):
+        self.path, self.stream = log_path, stream if stream is not None else sys.stdout
+        self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
+        self.every = plain_every_s
+        self.offset, self.tail = 0, ""
+        self.last = None
+        self.t_plain = -1e9
+        self.shown = False
+
+    @staticmethod
+    def format(p: dict) -> str:
+        return (f"t = {p['t_s']:7.2f} s  {p['rtf']:5.2f}x real time  {p['phase']:<7}  "
+                f"h = {p['height_m']:6.0f} m  step {p['step']}")
+
+    def poll(self, final: bool = False):
+        try:
+            with open(self.path, "rb") as f:
+                f.seek(self.offset)
+                new = f.read()
+        except OSError:
+            return
+        self.offset += len(new)
+        text = self.tail + new.decode(errors="replace")
+        cut = text.rfind("\n") + 1
+        self.tail = text[cut:]
+        p = parse_progress(text[:cut])
+        if p is None or p == self.last:
+            return
+        self.last = p
+        now = time.monotonic()
+        if self.tty:
+            self.stream.write("\r" + self.format(p) + "\x1b[K")
+            self.shown = True
+        elif final or now - self.t_plain >= self.every:
+            self.t_plain = now
+            self.stream.write("progress: " + self.format(p) + "\n")
+        self.stream.flush()
+
+    def close(self):
+        self.poll(final=True)
+        if self.tty and self.shown:
+            self.stream.write("\n")
+            self.stream.flush()
 
 
 def find_executable(pkg: str, exe: str) -> Path:
@@ -162,6 +214,7 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
             stale.unlink()
     domain = domain_id if domain_id is not None else 10 + os.getpid() % 200
     graph = Graph(config_path, run_dir, domain)
+    view = None if quiet else ProgressView(graph.log_dir / "dynamics.log")
     interrupted = {"flag": False}
 
     def on_sigint(signum, frame):
@@ -172,6 +225,8 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
         graph.start()
         while True:
             time.sleep(0.05)
+            if view is not None:
+                view.poll()
             if interrupted["flag"]:
                 code, message = EXIT_INTERRUPTED, "interrupted (SIGINT): graph stopped, recording closed"
                 break
@@ -196,6 +251,8 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     finally:
         graph.stop()
         signal.signal(signal.SIGINT, old)
+        if view is not None:
+            view.close()
     if mcap_path.exists() and not mcap_io.is_complete(mcap_path):
         kept = mcap_io.recover(mcap_path)
         message += f"\n  recorder did not close {mcap_path}; recovered {kept} complete messages"

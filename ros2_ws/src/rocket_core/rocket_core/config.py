@@ -28,6 +28,11 @@ class MissionCfg(_Strict):
     max_time_s: float = Field(gt=0, le=1.0e5)
     co_simulation: Literal["coefficient_hold", "load_hold"] = "coefficient_hold"
     participant_timeout_s: float = Field(default=5.0, gt=0.1, le=60.0)
+    real_time_factor: Optional[float] = Field(
+        default=None, gt=0.0, le=1000.0,
+        description="paced mode: the graph holds each step until its wall-clock deadline, so /clock and the "
+                    "sensor topics arrive at this multiple of real time (1 = the wall clock); none: as fast as "
+                    "possible (lockstep)")
 
 
 class LaunchCfg(_Strict):

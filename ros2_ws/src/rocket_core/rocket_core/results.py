@@ -11,6 +11,8 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from .pacing import LATE_TOLERANCE_S
+
 
 @dataclass
 class FlightResult:
@@ -33,6 +35,9 @@ class FlightResult:
     config_name: str = ""
     mach_clamped_steps: int = 0
     imu_saturated_samples: int = -1          # -1: not known (no IMU record)
+    real_time_factor: float = 0.0            # paced mode's factor; 0: as fast as possible
+    late_steps: int = -1                     # paced mode: steps later than rocket_core.pacing.LATE_TOLERANCE_S
+    max_lateness_s: float = math.nan
 
 
 class RowRecorder:
@@ -91,6 +96,9 @@ class Summary:
     steps: int
     mach_clamped_steps: int
     imu_saturated_samples: int = -1
+    real_time_factor: float = 0.0
+    late_steps: int = -1
+    max_lateness_ms: float = math.nan
 
     def to_json(self) -> str:
         return json.dumps({k: (None if isinstance(v, float) and math.isnan(v) else v)
@@ -134,7 +142,8 @@ def summarize(res: FlightResult) -> Summary:
         drogue_deploy_time_s=_event(res, "drogue_deploy"), main_deploy_time_s=_event(res, "main_deploy"),
         touchdown_time_s=td, touchdown_latitude_deg=lat_td, touchdown_longitude_deg=lon_td,
         flight_time_s=float(res.t[-1]), steps=len(res.t), mach_clamped_steps=int(res.mach_clamped_steps),
-        imu_saturated_samples=int(res.imu_saturated_samples))
+        imu_saturated_samples=int(res.imu_saturated_samples), real_time_factor=float(res.real_time_factor),
+        late_steps=int(res.late_steps), max_lateness_ms=float(res.max_lateness_s) * 1e3)
 
 
 _LABELS = (
@@ -159,12 +168,17 @@ _LABELS = (
     ("mach_clamped_steps", "Steps with Mach clamped", "-", "{:d}"),
     ("imu_saturated_samples", "IMU samples saturated", "-", "{:d}"),
 )
+_PACED = (
+    ("real_time_factor", "Paced at (x real time)", "-", "{:g}"),
+    ("late_steps", f"Steps late (> {LATE_TOLERANCE_S * 1e3:g} ms after deadline)", "-", "{:d}"),
+    ("max_lateness_ms", "Largest lateness", "ms", "{:.2f}"),
+)
 
 
 def format_summary(s: Summary, title: str = "") -> str:
     """The summary as an aligned text table."""
     rows = []
-    for key, label, unit, fmt in _LABELS:
+    for key, label, unit, fmt in _LABELS + (_PACED if s.real_time_factor > 0 else ()):
         v = getattr(s, key)
         if key == "max_dynamic_pressure_pa":
             v = v / 1000.0

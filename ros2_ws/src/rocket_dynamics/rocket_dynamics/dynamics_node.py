@@ -6,6 +6,11 @@ only when the environment, aero and recovery messages stamped t_k and the sensor
 recorder acknowledgements of an earlier step are in (rocket_core.schedule.needed_steps).
 A participant silent for ``participant_timeout_s`` aborts the run with an error naming
 the node and topic; the final status is latched on /lockstep/status.
+
+Paced mode (``mission.real_time_factor`` R): each step is computed, then held until its
+wall-clock deadline t0 + k dt / R (rocket_core.pacing.Pacer), then published; late steps are
+logged and counted in the final status. A progress line (sim time, real-time factor, phase)
+goes to the log once per wall-clock second; the launcher shows it on the terminal.
 """
 from __future__ import annotations
 
@@ -16,6 +21,7 @@ from rclpy.node import Node
 from rocket_msgs.msg import RunStatus, StepAck
 from rosgraph_msgs.msg import Clock
 
+from rocket_core.pacing import LATE_TOLERANCE_S, Pacer, Progress, phase_name
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import (EXIT_ERROR, EXIT_OK, EXIT_TIMEOUT, load_node_config, msg_class,
                                          spin_node, steady_timer, wait_matched)
@@ -37,6 +43,11 @@ class DynamicsNode(Node):
         self.dt = self.cfg.mission.exchange_step_s
         self.timeout = self.cfg.mission.participant_timeout_s
         self.model, self.s = build(self.cfg)
+        rtf = self.cfg.mission.real_time_factor
+        self.pacer = Pacer(rtf, self.dt) if rtf else None
+        self.progress = Progress()
+        self.chutes = (False, False)
+        self.t_late_log = -1e9
         outs = {k: msg_class(TOPICS[k].type) for k in outputs_of("dynamics") + ("status",)}
         self.pubs = {k: self.create_publisher(c, TOPICS[k].name, topic_profile(k)) for k, c in outs.items()}
         self.expected = {k: len(subscribers_of(k)) for k in outs}
@@ -95,12 +106,28 @@ class DynamicsNode(Node):
     # ------------------------------------------------------------------ lockstep
     def _publish_step(self):
         vs = self.model.observe(self.s)
-        self.pubs["state"].publish(cv.state_to_msg(vs))          # state first: it is on the critical path
-        self.pubs["clock"].publish(Clock(clock=cv.stamp(vs.t)))
+        state, clock = cv.state_to_msg(vs), Clock(clock=cv.stamp(vs.t))
+        if self.pacer is not None:
+            self._hold(vs.step)
+        self.pubs["state"].publish(state)          # state first: it is on the critical path
+        self.pubs["clock"].publish(clock)
         for e in self.pending:
             self.pubs["events"].publish(cv.event_to_msg(e))
         self.pending = []
         self.t_wait = time.monotonic()
+        line = self.progress.line(vs.t, vs.step, phase_name(vs.phase, vs.thrust, *self.chutes), vs.height_agl_m)
+        if line is not None:
+            self.get_logger().info(line)
+
+    def _hold(self, step):
+        """Paced mode: wait for the step's deadline; say so when it is late (at most every 5 s)."""
+        late = self.pacer.wait(step)
+        now = time.monotonic()
+        if late > LATE_TOLERANCE_S and now - self.t_late_log > 5.0:
+            self.t_late_log = now
+            self.get_logger().warning(f"paced at {self.pacer.r:g}x real time: step {step} published "
+                                      f"{late * 1e3:.1f} ms after its deadline ({self.pacer.late_steps} late "
+                                      f"steps so far)")
 
     def _try_advance(self):
         k = self.s.step
@@ -118,6 +145,7 @@ class DynamicsNode(Node):
         aero = cv.aero_from_msg(b["aero_loads"].pop(k), self.dt)
         rec = cv.recovery_from_msg(b["recovery_loads"].pop(k), self.dt)
         env = cv.env_from_msg(b["environment"].pop(k), self.dt)
+        self.chutes = (rec.drogue_deployed, rec.main_deployed)
         try:
             self.s, self.pending = self.model.advance(self.s, aero, rec, env)
         except Exception as exc:
@@ -130,6 +158,15 @@ class DynamicsNode(Node):
         self.final_code = code
         msg = RunStatus(status=status, final_step=self.s.step, reason=reason)
         msg.header.stamp = cv.stamp(self.s.t)
+        if self.pacer is not None:
+            msg.real_time_factor = self.pacer.r
+            msg.late_steps = self.pacer.late_steps
+            msg.max_lateness_s = self.pacer.max_lateness_s
+            self.get_logger().info(f"paced at {self.pacer.r:g}x real time: {self.pacer.late_steps} of "
+                                   f"{self.pacer.steps} steps late (max {self.pacer.max_lateness_s * 1e3:.2f} ms)")
+        vs = self.model.observe(self.s)
+        self.get_logger().info(self.progress.line(vs.t, vs.step, phase_name(vs.phase, vs.thrust, *self.chutes),
+                                                  vs.height_agl_m, force=True))
         self.pubs["status"].publish(msg)
         self.closing_since = time.monotonic()
         self.running = False

@@ -1,0 +1,103 @@
+"""Paced mode and the progress display (rocket_core.pacing, rocket_bringup.launcher.ProgressView)."""
+import io
+import statistics
+import time
+
+import pytest
+
+from rocket_core.pacing import LATE_TOLERANCE_S, Pacer, Progress, parse_progress, phase_name
+from rocket_core.types import PHASE_FLIGHT, PHASE_LANDED, PHASE_PAD, PHASE_RAIL
+
+
+def test_pacer_holds_each_step_to_its_wall_clock_deadline():
+    """At R = 2 and 10 ms steps, 60 steps take 0.3 s of wall clock; each step goes out at (not before) its
+    deadline t0 + k dt / R, within a coarse 2 ms on a shared machine."""
+    p = Pacer(2.0, 0.01)
+    p.wait(0)
+    out = []
+    for k in range(1, 61):
+        p.wait(k)
+        out.append(time.perf_counter() - p.deadline(k))
+    assert min(out) >= 0.0
+    assert statistics.median(out) < 0.002
+    assert time.perf_counter() - p.t0 == pytest.approx(0.3, abs=0.01)
+
+
+def test_a_late_step_is_counted_and_the_schedule_catches_up():
+    p = Pacer(1.0, 0.01)
+    p.wait(0)
+    p.wait(1)
+    time.sleep(0.035)                          # step 2 is computed 25 ms after its deadline
+    late = p.wait(2)
+    assert late >= 0.024 and p.late_steps == 1
+    # absolute deadlines: the next steps go out at once, each 10 ms less late, until one is on time again
+    k, lateness = 3, p.wait(3)
+    while lateness > 0.0:
+        assert lateness == pytest.approx(late - 0.01 * (k - 2), abs=0.001)
+        k, lateness = k + 1, p.wait(k + 1)
+    assert time.perf_counter() - p.deadline(k) < 0.002
+    expected = sum(1 for j in range(2, k) if late - 0.01 * (j - 2) > LATE_TOLERANCE_S)
+    assert k >= 5 and p.late_steps == expected and p.max_lateness_s == pytest.approx(late)
+    with pytest.raises(ValueError, match="real_time_factor"):
+        Pacer(0.0, 0.01)
+
+
+def test_lateness_under_the_tolerance_is_not_late():
+    clock = iter([0.0, 0.01 + 0.5 * LATE_TOLERANCE_S]).__next__
+    p = Pacer(1.0, 0.01, clock=clock)
+    p.wait(0)
+    assert p.wait(1) == pytest.approx(0.5 * LATE_TOLERANCE_S) and p.late_steps == 0
+
+
+def test_progress_lines_are_rate_limited_and_read_back():
+    now = [0.0]
+    pr = Progress(every_s=1.0, clock=lambda: now[0])
+    assert pr.line(0.0, 0, "pad", 0.0) is not None
+    now[0] = 0.5
+    assert pr.line(1.0, 100, "boost", 120.0) is None
+    now[0] = 2.0
+    line = pr.line(6.0, 600, "boost", 2345.4)
+    got = parse_progress("[INFO] [1.0] [dynamics]: " + line + "\n")
+    assert got == {"t_s": 6.0, "wall_s": 2.0, "rtf": 3.0, "phase": "boost", "height_m": 2345.0, "step": 600}
+    assert parse_progress("no progress here") is None
+
+
+@pytest.mark.parametrize("code,thrust,drogue,main,want", [
+    (PHASE_PAD, 0.0, False, False, "pad"), (PHASE_RAIL, 3000.0, False, False, "rail"),
+    (PHASE_FLIGHT, 3000.0, False, False, "boost"), (PHASE_FLIGHT, 0.0, False, False, "coast"),
+    (PHASE_FLIGHT, 0.0, True, False, "drogue"), (PHASE_FLIGHT, 0.0, True, True, "main"),
+    (PHASE_LANDED, 0.0, True, True, "landed")])
+def test_phase_names(code, thrust, drogue, main, want):
+    assert phase_name(code, thrust, drogue, main) == want
+
+
+class _Tty(io.StringIO):
+    def isatty(self):
+        return True
+
+
+def _log(tmp_path, lines):
+    path = tmp_path / "dynamics.log"
+    path.write_text("".join(f"[INFO] [0.0] [dynamics]: {ln}\n" for ln in lines))
+    return path
+
+
+@pytest.mark.parametrize("tty", [True, False])
+def test_progress_view_rewrites_a_line_on_a_terminal_and_prints_plain_lines_otherwise(tmp_path, tty):
+    from rocket_bringup.launcher import ProgressView
+    pr = Progress(every_s=0.0)
+    path = _log(tmp_path, [pr.line(1.0, 100, "rail", 3.0)])
+    out = _Tty() if tty else io.StringIO()
+    view = ProgressView(path, out, plain_every_s=0.0)
+    view.poll()
+    with open(path, "a") as f:
+        f.write("[INFO] [0.0] [dynamics]: " + pr.line(20.0, 2000, "coast", 7000.0) + "\n")
+    view.poll()
+    view.close()
+    text = out.getvalue()
+    assert "coast" in text and "rail" in text
+    if tty:
+        assert text.count("\r") == 2 and text.endswith("\n")
+    else:
+        assert "\r" not in text and "\x1b" not in text
+        assert text.splitlines()[-1].startswith("progress: t =   20.00 s")
