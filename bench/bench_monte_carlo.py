@@ -36,7 +36,7 @@ def export_vehicle(cfg, path: Path):
     from rocket_aero.model import AeroModel
     from rocket_dynamics.mass import combine
     from rocket_dynamics.model import DynamicsModel
-    dyn = DynamicsModel(cfg)
+    dyn = DynamicsModel.from_config(cfg)
     aero = AeroModel.from_config(cfg, dyn.mass)
     v, m = cfg.vehicle, cfg.vehicle.motor
     parts = [p for p in dyn.mass.breakdown() if p.name != "motor_hardware"]
