@@ -265,19 +265,70 @@ def test_sensor_stamps_are_sim_time_plus_latency(nominal):
 
 
 def test_paced_run_holds_the_wall_clock_and_reports_lateness(tmp_path):
-    """--real-time-factor 1 over a 4 s flight: the dynamics node's own count of sim time against wall time
-    from step 0 (its last progress line) is 1 within 3 %, where as fast as possible runs at several times
-    real time; the summary names the factor and the late steps; a piped stdout gets plain progress lines."""
+    """--real-time-factor 0.5 over a 3 s flight: the dynamics node's own count of sim time against wall
+    time from step 0 (its last progress line) is 0.5 within 3 %, where as fast as possible runs at 1 to 3
+    times real time on these machines (0.5, not 1, so that a slow machine cannot fail it: pacing can only
+    slow a run down); the summary names the factor and the late steps; a piped stdout gets plain
+    progress lines."""
     from rocket_core.pacing import parse_progress
     cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
-                         tmp_path / "paced.yaml", {"mission.name": "paced", "mission.max_time_s": 4.0}).resolve()
+                         tmp_path / "paced.yaml", {"mission.name": "paced", "mission.max_time_s": 3.0}).resolve()
     p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "run", "--config", str(cfg), "--runs-dir",
-                        str(tmp_path / "runs"), "--domain-id", "187", "--real-time-factor", "1"],
+                        str(tmp_path / "runs"), "--domain-id", "187", "--real-time-factor", "0.5"],
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stderr
     last = parse_progress((tmp_path / "runs" / "paced" / "logs" / "dynamics.log").read_text(errors="replace"))
-    assert last["t_s"] == pytest.approx(4.0) and last["rtf"] == pytest.approx(1.0, rel=0.03)
+    assert last["t_s"] == pytest.approx(3.0) and last["rtf"] == pytest.approx(0.5, rel=0.03)
     assert "Paced at (x real time)" in p.stdout and "Steps late" in p.stdout
     assert "progress: t =" in p.stdout and "\r" not in p.stdout and "\x1b" not in p.stdout
     flight = flight_from_mcap(tmp_path / "runs" / "paced" / "paced.mcap")
-    assert flight.real_time_factor == 1.0 and flight.late_steps >= 0
+    assert flight.real_time_factor == 0.5 and flight.late_steps >= 0
+
+
+def _run_pids(cfg: Path) -> list:
+    """pids of the node processes started with this config file."""
+    out = []
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                if str(cfg) in (d / "cmdline").read_bytes().decode(errors="replace") and \
+                        b"rocket_bringup.cli" not in (d / "cmdline").read_bytes():
+                    out.append(int(d.name))
+            except OSError:
+                pass
+    return out
+
+
+def _gone_within(cfg: Path, limit_s: float) -> bool:
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < limit_s:
+        if not _run_pids(cfg):
+            return True
+        time.sleep(0.2)
+    return False
+
+
+def test_sigterm_to_the_launcher_stops_the_run_like_sigint(tmp_path):
+    """What docker stop, systemd and CI send: the graph stopped, no node left within 10 s, the recording
+    complete and read back, the summary written, exit 143."""
+    cfg = long_config(tmp_path, "sigterm")
+    proc = start_cli(cfg, tmp_path / "runs", 189)
+    run_dir = tmp_path / "runs" / "sigterm"
+    wait_running(run_dir)
+    proc.send_signal(signal.SIGTERM)
+    out, err = proc.communicate(timeout=30)
+    assert proc.returncode == 143, err
+    assert "terminated (SIGTERM)" in err and "Traceback" not in err
+    assert _gone_within(cfg, 10.0)
+    assert_mcap_reads(run_dir / "sigterm.mcap")
+    assert (run_dir / "summary.json").is_file() and "partial" in out
+
+
+def test_no_node_outlives_a_killed_launcher(tmp_path):
+    cfg = long_config(tmp_path, "orphans")
+    proc = start_cli(cfg, tmp_path / "runs", 191)
+    wait_running(tmp_path / "runs" / "orphans")
+    assert len(_run_pids(cfg)) == len(PARTICIPANTS)
+    proc.kill()
+    proc.wait(timeout=10)
+    assert _gone_within(cfg, 10.0), f"nodes left: {_run_pids(cfg)}"

@@ -3,8 +3,10 @@
 Each participant of the schedule runs as its own process from
 ``install/<pkg>/lib/<pkg>/<exe>``, on an isolated ROS domain with localhost discovery.
 The launcher validates the config before anything starts, stops the whole graph as
-soon as any node dies (naming it), forwards SIGINT for a clean stop, repairs the MCAP
-file if the recorder itself was killed, and writes the run summary. While the flight runs it
+soon as any node dies (naming it), stops the graph cleanly on SIGINT, SIGTERM or SIGHUP
+(exit 130, 143, 129, the recording closed and the summary written), repairs the MCAP file
+if the recorder itself was killed, and writes the run summary. The nodes end by themselves
+when the launcher is gone, whatever killed it (they watch their parent). While the flight runs it
 shows the dynamics node's progress (sim time, real-time factor, phase): one line rewritten
 in place on a terminal, plain lines every ``PLAIN_EVERY_S`` otherwise.
 """
@@ -25,6 +27,10 @@ from rocket_core.schedule import EXECUTABLES, PARTICIPANTS, TOPICS
 from . import mcap_io
 
 EXIT_INTERRUPTED = 130
+# signals that stop a run cleanly (the graph stopped, the recording closed, the summary written), with the
+# shell's exit code for each: Ctrl-C, `docker stop` / systemd / CI, a closed terminal
+STOP_SIGNALS = {signal.SIGINT: (130, "interrupted (SIGINT)"), signal.SIGTERM: (143, "terminated (SIGTERM)"),
+                signal.SIGHUP: (129, "hung up (SIGHUP)")}
 STOP_GRACE_S = 5.0
 # Nodes off the lockstep critical path (dynamics -> environment -> aero/recovery -> dynamics)
 # run at a lower CPU priority so that, on a 2-core machine, the critical chain is served
@@ -114,6 +120,7 @@ class Graph:
         self.env["ROS_DOMAIN_ID"] = str(domain_id)
         self.env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
         self.env["PYTHONUNBUFFERED"] = "1"
+        self.env["ROCKET_TWIN_LAUNCHER_PID"] = str(os.getpid())      # the nodes end when it is gone
         self.procs = {}
         self.logs = {}
 
@@ -199,7 +206,7 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     """Fly the mission of `config_path` through the node graph and record it.
 
     Returns a :class:`GraphResult`; its ``code`` is 0 for a completed flight, 2 for an
-    invalid config, 130 after SIGINT, and 1 when a node failed (``failed_node`` names it).
+    invalid config, 130 / 143 / 129 after SIGINT / SIGTERM / SIGHUP, and 1 when a node failed (``failed_node`` names it).
     """
     t0 = time.monotonic()
     cfg = load_config(config_path)      # raises ConfigError before anything starts
@@ -215,11 +222,11 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     domain = domain_id if domain_id is not None else 10 + os.getpid() % 200
     graph = Graph(config_path, run_dir, domain)
     view = None if quiet else ProgressView(graph.log_dir / "dynamics.log")
-    interrupted = {"flag": False}
+    interrupted = {"flag": None}
 
-    def on_sigint(signum, frame):
-        interrupted["flag"] = True
-    old = signal.signal(signal.SIGINT, on_sigint)
+    def on_stop(signum, frame):
+        interrupted["flag"] = signum
+    old = {s: signal.signal(s, on_stop) for s in STOP_SIGNALS}
     code, message, failed = 0, "flight completed", ""
     try:
         graph.start()
@@ -227,8 +234,9 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
             time.sleep(0.05)
             if view is not None:
                 view.poll()
-            if interrupted["flag"]:
-                code, message = EXIT_INTERRUPTED, "interrupted (SIGINT): graph stopped, recording closed"
+            if interrupted["flag"] is not None:
+                code, what = STOP_SIGNALS[interrupted["flag"]]
+                message = f"{what}: graph stopped, recording closed"
                 break
             rcs = {n: p.poll() for n, p in graph.procs.items()}
             bad = {n: rc for n, rc in rcs.items() if rc not in (None, 0)}
@@ -250,7 +258,8 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
                 break
     finally:
         graph.stop()
-        signal.signal(signal.SIGINT, old)
+        for s, handler in old.items():
+            signal.signal(s, handler)
         if view is not None:
             view.close()
     if mcap_path.exists() and not mcap_io.is_complete(mcap_path):

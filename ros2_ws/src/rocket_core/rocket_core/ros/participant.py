@@ -163,8 +163,13 @@ def spin_node(factory) -> int:
             import cProfile
             prof = cProfile.Profile(time.thread_time)
             prof.enable()
+        # started by the launcher: end when it is gone (re-parented), so no node outlives it
+        launcher = int(os.environ.get("ROCKET_TWIN_LAUNCHER_PID", "0") or 0)
         while rclpy.ok() and node.exit_code is None:
             executor.spin_once(timeout_sec=0.1)
+            if launcher and os.getppid() != launcher:
+                node.get_logger().error(f"the launcher (pid {launcher}) is gone; stopping")
+                node.exit_code = EXIT_ERROR
         if prof is not None:
             prof.disable()
             prof.dump_stats(os.path.join(os.environ["ROCKET_TWIN_PROFILE_DIR"], f"{node.get_name()}.prof"))
