@@ -125,9 +125,12 @@ def _variance_ratio(tf, time_per_length: float) -> float:
     return total * 2.0 / (math.pi * time_per_length)
 
 
-# |H|^2 = sigma^2 (2 L / (pi V)) |N/D|^2 integrates to sigma^2 * ratio
-GAIN_FIX_U = 1.0 / math.sqrt(_variance_ratio(_tf_u, 1.0))      # Tu = Lu / V
-GAIN_FIX_VW = 1.0 / math.sqrt(_variance_ratio(_tf_vw, 2.0))    # Tv = 2 Lv / V
+# |H|^2 = sigma^2 (2 L / (pi V)) |N/D|^2 integrates to sigma^2 * ratio; the gains that make it sigma^2,
+# 1 / sqrt(_variance_ratio(_tf_u, 1.0)) (Tu = Lu / V) and 1 / sqrt(_variance_ratio(_tf_vw, 2.0))
+# (Tv = 2 Lv / V), as scipy.integrate.quad gives them (test_turbulence recomputes them): written as numbers
+# so that importing the environment does not import scipy.integrate (0.7 s of every node start)
+GAIN_FIX_U = 1.0160200330228868
+GAIN_FIX_VW = 1.0193812789491408
 
 
 @kernel

@@ -70,6 +70,12 @@ def test_same_seed_same_sample_other_seed_other_sample():
     assert ts.velocity_body == r1[0] and g.step(z, np.random.default_rng(9), 1000.0, 200.0)[1] != ts
 
 
+def test_gain_fixes_are_the_rational_fits_variance_ratios():
+    from rocket_env import turbulence as t
+    assert t.GAIN_FIX_U == pytest.approx(1.0 / math.sqrt(t._variance_ratio(t._tf_u, 1.0)), rel=1e-12)
+    assert t.GAIN_FIX_VW == pytest.approx(1.0 / math.sqrt(t._variance_ratio(t._tf_vw, 2.0)), rel=1e-12)
+
+
 def test_low_altitude_scales_follow_mil_hdbk_1797():
     # physics-notes 1.4, W20 = 15 kt: h = 500 ft -> Lu = 944.66 ft, sigma_w = 2.532 ft/s, sigma_u = 3.130 ft/s
     (lu, lv, lw), (su, sv, sw) = scales(500 * 0.3048, 25.32 * 0.3048, 1e-3)

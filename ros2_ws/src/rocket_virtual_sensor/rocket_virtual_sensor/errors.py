@@ -12,7 +12,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.signal import lfilter
 
 
 def gm_allan_peak_ratio() -> float:
@@ -57,9 +56,15 @@ class InertialTriad:
 
     def bias(self, n):
         """(n, 3) bias of the next n samples (turn-on + Gauss-Markov + random walk)."""
-        gm, zf = lfilter([1.0], [1.0, -self.phi], self.rng.normal(0.0, 1.0, (n, 3)) * self.drive_gm,
-                         axis=0, zi=self._gm_zi)
-        self._gm_zi = zf
+        # first-order Gauss-Markov, y_k = x_k + z, z = phi y_k (scipy.signal.lfilter([1], [1, -phi]) with zi,
+        # written out: n is a few samples per step, and scipy.signal costs 1.6 s of the node's start)
+        drive = self.rng.normal(0.0, 1.0, (n, 3)) * self.drive_gm
+        gm = np.empty((n, 3))
+        z = self._gm_zi[0]
+        for k in range(n):
+            gm[k] = drive[k] + z
+            z = self.phi * gm[k]
+        self._gm_zi = z[None, :]
         rw = self.bias_rw + np.cumsum(self.rng.normal(0.0, 1.0, (n, 3)) * self.drive_rw, axis=0)
         self.bias_rw = rw[-1]
         return self.bias0 + gm + rw
