@@ -24,6 +24,9 @@ def gm_allan_peak_ratio() -> float:
 GM_ALLAN_PEAK = gm_allan_peak_ratio()
 
 
+LFILTER_FROM = 64               # samples per call above which the bias recursion runs in scipy's lfilter
+
+
 class InertialTriad:
     """Three axes of one sensor type, sampled at ``rate_hz``.
 
@@ -56,15 +59,20 @@ class InertialTriad:
 
     def bias(self, n):
         """(n, 3) bias of the next n samples (turn-on + Gauss-Markov + random walk)."""
-        # first-order Gauss-Markov, y_k = x_k + z, z = phi y_k (scipy.signal.lfilter([1], [1, -phi]) with zi,
-        # written out: n is a few samples per step, and scipy.signal costs 1.6 s of the node's start)
+        # first-order Gauss-Markov, y_k = x_k + z, z = phi y_k: scipy.signal.lfilter([1], [1, -phi]) with zi,
+        # written out for the few samples of a step (bit-identical; importing scipy.signal costs 1.6 s of the
+        # node's start), lfilter itself for long records
         drive = self.rng.normal(0.0, 1.0, (n, 3)) * self.drive_gm
-        gm = np.empty((n, 3))
-        z = self._gm_zi[0]
-        for k in range(n):
-            gm[k] = drive[k] + z
-            z = self.phi * gm[k]
-        self._gm_zi = z[None, :]
+        if n > LFILTER_FROM:
+            from scipy.signal import lfilter
+            gm, self._gm_zi = lfilter([1.0], [1.0, -self.phi], drive, axis=0, zi=self._gm_zi)
+        else:
+            gm = np.empty((n, 3))
+            z = self._gm_zi[0]
+            for k in range(n):
+                gm[k] = drive[k] + z
+                z = self.phi * gm[k]
+            self._gm_zi = z[None, :]
         rw = self.bias_rw + np.cumsum(self.rng.normal(0.0, 1.0, (n, 3)) * self.drive_rw, axis=0)
         self.bias_rw = rw[-1]
         return self.bias0 + gm + rw

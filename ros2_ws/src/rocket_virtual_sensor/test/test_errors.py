@@ -51,3 +51,16 @@ def test_scale_factor_and_misalignment_matrix():
     y, _ = InertialTriad(cfg, 400.0, np.random.default_rng(1)).measure(np.array([[100.0, 0.0, 0.0]]))
     assert y[0, 0] == pytest.approx(100.5, abs=1e-5)     # (1 + 5000 ppm) f_x (32-bit LSB 4.7e-6)
     assert y[0, 1] == pytest.approx(0.8, abs=1e-5)       # 8 mrad of f_x on y
+
+
+def test_the_per_step_bias_recursion_is_scipys_lfilter_bit_for_bit(monkeypatch):
+    """The few samples of a step run the Gauss-Markov recursion written out; long records run
+    scipy.signal.lfilter: the same numbers to the last bit, whichever path a call takes."""
+    import rocket_virtual_sensor.errors as errors
+    cfg = InertialAxisCfg(range=1e3, resolution_bits=32, noise_density=6.9e-4, bias_instability=4.0e-4,
+                          bias_correlation_time_s=0.5)
+    written, scipy_path = (InertialTriad(cfg, 400.0, np.random.default_rng(5)) for _ in range(2))
+    a = np.concatenate([written.bias(4) for _ in range(200)])
+    monkeypatch.setattr(errors, "LFILTER_FROM", 0)
+    b = np.concatenate([scipy_path.bias(4) for _ in range(200)])
+    assert np.array_equal(a, b) and np.std(a) > 0
