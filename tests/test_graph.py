@@ -223,22 +223,6 @@ def test_hung_node_times_out_naming_node_and_topic(tmp_path):
     assert_mcap_reads(run_dir / "hung.mcap")
 
 
-def test_sigint_ends_the_run_cleanly_with_a_complete_mcap(tmp_path):
-    cfg = long_config(tmp_path, "sigint")
-    proc = start_cli(cfg, tmp_path / "runs", 183)
-    run_dir = tmp_path / "runs" / "sigint"
-    wait_running(run_dir)
-    proc.send_signal(signal.SIGINT)
-    out, err = proc.communicate(timeout=30)
-    assert proc.returncode == 130
-    assert "interrupted (SIGINT)" in err and "Traceback" not in err
-    msgs = assert_mcap_reads(run_dir / "sigint.mcap")
-    assert "partial" in out
-    # the partial record is consistent: four IMU samples per recorded state, give or take the sensor's lag
-    n_state = len(msgs["/rocket/state"])
-    assert n_state > 0 and 0 < len(msgs["/imu/data"]) <= 4 * (n_state + 2 * ACK_EVERY)
-
-
 def test_navigation_evaluates_from_the_recorded_run(nominal, tmp_path, default_cfg):
     """The evaluation command's path from an MCAP file (rosbags): same figures as live, since the graph
     reproduces the in-process run."""
@@ -308,20 +292,26 @@ def _gone_within(cfg: Path, limit_s: float) -> bool:
     return False
 
 
-def test_sigterm_to_the_launcher_stops_the_run_like_sigint(tmp_path):
-    """What docker stop, systemd and CI send: the graph stopped, no node left within 10 s, the recording
-    complete and read back, the summary written, exit 143."""
-    cfg = long_config(tmp_path, "sigterm")
-    proc = start_cli(cfg, tmp_path / "runs", 189)
-    run_dir = tmp_path / "runs" / "sigterm"
+@pytest.mark.parametrize("sig,code,says,domain", [(signal.SIGINT, 130, "interrupted (SIGINT)", 183),
+                                                  (signal.SIGTERM, 143, "terminated (SIGTERM)", 189)])
+def test_a_stop_signal_ends_the_run_cleanly_with_a_complete_mcap(tmp_path, sig, code, says, domain):
+    """Ctrl-C, and what docker stop, systemd and CI send: the graph stopped, no node left within 10 s, the
+    recording complete and read back, the summary written (partial), the shell's exit code."""
+    name = signal.Signals(sig).name.lower()
+    cfg = long_config(tmp_path, name)
+    proc = start_cli(cfg, tmp_path / "runs", domain)
+    run_dir = tmp_path / "runs" / name
     wait_running(run_dir)
-    proc.send_signal(signal.SIGTERM)
+    proc.send_signal(sig)
     out, err = proc.communicate(timeout=30)
-    assert proc.returncode == 143, err
-    assert "terminated (SIGTERM)" in err and "Traceback" not in err
+    assert proc.returncode == code, err
+    assert says in err and "Traceback" not in err
     assert _gone_within(cfg, 10.0)
-    assert_mcap_reads(run_dir / "sigterm.mcap")
+    msgs = assert_mcap_reads(run_dir / f"{name}.mcap")
     assert (run_dir / "summary.json").is_file() and "partial" in out
+    # the partial record is consistent: four IMU samples per recorded state, give or take the sensor's lag
+    n_state = len(msgs["/rocket/state"])
+    assert n_state > 0 and 0 < len(msgs["/imu/data"]) <= 4 * (n_state + 2 * ACK_EVERY)
 
 
 def test_no_node_outlives_a_killed_launcher(tmp_path):
