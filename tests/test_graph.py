@@ -150,18 +150,24 @@ def wait_running(run_dir: Path, timeout=60.0):
     raise AssertionError("graph did not start")
 
 
-def node_pid(name: str, cfg: Path) -> int:
-    pkg, exe = __import__("rocket_core.schedule", fromlist=["EXECUTABLES"]).EXECUTABLES[name]
+def node_processes(cfg: Path):
+    """(pid, argv) of every node process started with this config file (the launcher CLI left out)."""
     for d in Path("/proc").iterdir():
         if not d.name.isdigit():
             continue
         try:
-            cmd = (d / "cmdline").read_bytes().split(b"\0")
+            argv = [c.decode(errors="replace") for c in (d / "cmdline").read_bytes().split(b"\0")]
         except OSError:
             continue
-        text = [c.decode(errors="replace") for c in cmd]
-        if any(t.endswith("/" + exe) for t in text) and any(str(cfg) in t for t in text):
-            return int(d.name)
+        if any(str(cfg) in t for t in argv) and "rocket_bringup.cli" not in argv:
+            yield int(d.name), argv
+
+
+def node_pid(name: str, cfg: Path) -> int:
+    pkg, exe = __import__("rocket_core.schedule", fromlist=["EXECUTABLES"]).EXECUTABLES[name]
+    for pid, argv in node_processes(cfg):
+        if any(t.endswith("/" + exe) for t in argv):
+            return pid
     raise AssertionError(f"no process for {name}")
 
 
@@ -269,24 +275,10 @@ def test_paced_run_holds_the_wall_clock_and_reports_lateness(tmp_path):
     assert flight.real_time_factor == 0.5 and flight.late_steps >= 0
 
 
-def _run_pids(cfg: Path) -> list:
-    """pids of the node processes started with this config file."""
-    out = []
-    for d in Path("/proc").iterdir():
-        if d.name.isdigit():
-            try:
-                if str(cfg) in (d / "cmdline").read_bytes().decode(errors="replace") and \
-                        b"rocket_bringup.cli" not in (d / "cmdline").read_bytes():
-                    out.append(int(d.name))
-            except OSError:
-                pass
-    return out
-
-
 def _gone_within(cfg: Path, limit_s: float) -> bool:
     t0 = time.monotonic()
     while time.monotonic() - t0 < limit_s:
-        if not _run_pids(cfg):
+        if next(node_processes(cfg), None) is None:
             return True
         time.sleep(0.2)
     return False
@@ -318,7 +310,7 @@ def test_no_node_outlives_a_killed_launcher(tmp_path):
     cfg = long_config(tmp_path, "orphans")
     proc = start_cli(cfg, tmp_path / "runs", 191)
     wait_running(tmp_path / "runs" / "orphans")
-    assert len(_run_pids(cfg)) == len(PARTICIPANTS)
+    assert len(list(node_processes(cfg))) == len(PARTICIPANTS)
     proc.kill()
     proc.wait(timeout=10)
-    assert _gone_within(cfg, 10.0), f"nodes left: {_run_pids(cfg)}"
+    assert _gone_within(cfg, 10.0), f"nodes left: {[pid for pid, _ in node_processes(cfg)]}"

@@ -101,3 +101,22 @@ def test_progress_view_rewrites_a_line_on_a_terminal_and_prints_plain_lines_othe
     else:
         assert "\r" not in text and "\x1b" not in text
         assert text.splitlines()[-1].startswith("progress: t =   20.00 s")
+
+
+def test_a_piped_progress_view_ends_with_the_last_line_read(tmp_path):
+    """Between plain lines the view reads lines it does not write; at the end it writes the newest one."""
+    from rocket_bringup.launcher import ProgressView
+    pr = Progress(every_s=0.0)
+    path = _log(tmp_path, [pr.line(1.0, 100, "rail", 3.0)])
+    out = io.StringIO()
+    view = ProgressView(path, out, plain_every_s=1e9)
+    view.poll()                                # written: the first line read
+    with open(path, "a") as f:
+        f.write("[INFO] [0.0] [dynamics]: " + pr.line(20.0, 2000, "coast", 7000.0) + "\n")
+    view.poll()                                # read, not yet due
+    assert "coast" not in out.getvalue()
+    with open(path, "a") as f:
+        f.write("[INFO] [0.0] [dynamics]: run finished at step 2000\n")
+    view.close()
+    lines = out.getvalue().splitlines()
+    assert len(lines) == 2 and "rail" in lines[0] and "coast" in lines[1]

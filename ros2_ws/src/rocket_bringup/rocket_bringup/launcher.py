@@ -26,11 +26,11 @@ from rocket_core.schedule import EXECUTABLES, PARTICIPANTS, TOPICS
 
 from . import mcap_io
 
-EXIT_INTERRUPTED = 130
 # signals that stop a run cleanly (the graph stopped, the recording closed, the summary written), with the
-# shell's exit code for each: Ctrl-C, `docker stop` / systemd / CI, a closed terminal
-STOP_SIGNALS = {signal.SIGINT: (130, "interrupted (SIGINT)"), signal.SIGTERM: (143, "terminated (SIGTERM)"),
-                signal.SIGHUP: (129, "hung up (SIGHUP)")}
+# shell's exit code for each (128 + the signal number): Ctrl-C, `docker stop` / systemd / CI, a closed terminal
+STOP_SIGNALS = {signal.SIGINT: (128 + signal.SIGINT, "interrupted (SIGINT)"),
+                signal.SIGTERM: (128 + signal.SIGTERM, "terminated (SIGTERM)"),
+                signal.SIGHUP: (128 + signal.SIGHUP, "hung up (SIGHUP)")}
 STOP_GRACE_S = 5.0
 # Nodes off the lockstep critical path (dynamics -> environment -> aero/recovery -> dynamics)
 # run at a lower CPU priority so that, on a 2-core machine, the critical chain is served
@@ -47,9 +47,9 @@ class ProgressView:
         self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
         self.every = plain_every_s
         self.offset, self.tail = 0, ""
-        self.last = None
+        self.last = None               # the newest progress read
+        self.written = None            # the newest progress written
         self.t_plain = -1e9
-        self.shown = False
 
     @staticmethod
     def format(p: dict) -> str:
@@ -67,22 +67,24 @@ class ProgressView:
         text = self.tail + new.decode(errors="replace")
         cut = text.rfind("\n") + 1
         self.tail = text[cut:]
-        p = parse_progress(text[:cut])
-        if p is None or p == self.last:
+        self.last = parse_progress(text[:cut]) or self.last
+        p = self.last
+        if p is None or p == self.written:
             return
-        self.last = p
         now = time.monotonic()
         if self.tty:
             self.stream.write("\r" + self.format(p) + "\x1b[K")
-            self.shown = True
-        elif final or now - self.t_plain >= self.every:
+        elif final or now - self.t_plain >= self.every:     # the last line read is written at the end
             self.t_plain = now
             self.stream.write("progress: " + self.format(p) + "\n")
+        else:
+            return
+        self.written = p
         self.stream.flush()
 
     def close(self):
         self.poll(final=True)
-        if self.tty and self.shown:
+        if self.tty and self.written is not None:
             self.stream.write("\n")
             self.stream.flush()
 
@@ -206,7 +208,8 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     """Fly the mission of `config_path` through the node graph and record it.
 
     Returns a :class:`GraphResult`; its ``code`` is 0 for a completed flight, 2 for an
-    invalid config, 130 / 143 / 129 after SIGINT / SIGTERM / SIGHUP, and 1 when a node failed (``failed_node`` names it).
+    invalid config, 130 / 143 / 129 after SIGINT / SIGTERM / SIGHUP (``STOP_SIGNALS``), and 1 when a
+    node failed (``failed_node`` names it).
     """
     t0 = time.monotonic()
     cfg = load_config(config_path)      # raises ConfigError before anything starts

@@ -16,10 +16,10 @@ import math
 import re
 import time
 
+from .types import PHASE_FLIGHT, PHASE_LANDED, PHASE_PAD, PHASE_RAIL
+
 LATE_TOLERANCE_S = 0.001        # a tenth of the default 10 ms step
 SPIN_S = 0.0015
-
-PHASES = ("pad", "rail", "boost", "coast", "drogue", "main", "landed")
 
 
 class Pacer:
@@ -61,7 +61,6 @@ class Pacer:
 
 def phase_name(phase_code: int, thrust_n: float, drogue: bool, main: bool) -> str:
     """The flight phase for people: pad, rail, boost, coast, drogue, main, landed."""
-    from .types import PHASE_FLIGHT, PHASE_LANDED, PHASE_PAD, PHASE_RAIL
     if phase_code == PHASE_LANDED:
         return "landed"
     if phase_code == PHASE_PAD:
@@ -87,13 +86,18 @@ class Progress:
         self.t_wall0 = None
         self.t_last = -math.inf
 
-    def line(self, t_sim: float, step: int, phase: str, altitude_agl_m: float, force: bool = False):
-        """The line to log now, or None (not yet due)."""
+    def due(self) -> bool:
+        """True when a line is due now (the first call starts the wall clock)."""
         now = self.clock()
         if self.t_wall0 is None:
             self.t_wall0 = now
-        if not force and now - self.t_last < self.every:
+        return now - self.t_last >= self.every
+
+    def line(self, t_sim: float, step: int, phase: str, altitude_agl_m: float, force: bool = False):
+        """The line to log now, or None (not yet due)."""
+        if not (self.due() or force):
             return None
+        now = self.clock()
         self.t_last = now
         wall = now - self.t_wall0
         rtf = t_sim / wall if wall > 0 else 0.0

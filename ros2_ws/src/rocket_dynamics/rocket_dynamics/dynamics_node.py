@@ -115,9 +115,12 @@ class DynamicsNode(Node):
             self.pubs["events"].publish(cv.event_to_msg(e))
         self.pending = []
         self.t_wait = time.monotonic()
-        line = self.progress.line(vs.t, vs.step, phase_name(vs.phase, vs.thrust, *self.chutes), vs.height_agl_m)
-        if line is not None:
-            self.get_logger().info(line)
+        if self.progress.due():         # the phase is worked out only for the line of this second
+            self._log_progress(vs)
+
+    def _log_progress(self, vs, force=False):
+        self.get_logger().info(self.progress.line(vs.t, vs.step, phase_name(vs.phase, vs.thrust, *self.chutes),
+                                                  vs.height_agl_m, force=force))
 
     def _hold(self, step):
         """Paced mode: wait for the step's deadline; say so when it is late (at most every 5 s)."""
@@ -164,9 +167,7 @@ class DynamicsNode(Node):
             msg.max_lateness_s = self.pacer.max_lateness_s
             self.get_logger().info(f"paced at {self.pacer.r:g}x real time: {self.pacer.late_steps} of "
                                    f"{self.pacer.steps} steps late (max {self.pacer.max_lateness_s * 1e3:.2f} ms)")
-        vs = self.model.observe(self.s)
-        self.get_logger().info(self.progress.line(vs.t, vs.step, phase_name(vs.phase, vs.thrust, *self.chutes),
-                                                  vs.height_agl_m, force=True))
+        self._log_progress(self.model.observe(self.s), force=True)
         self.pubs["status"].publish(msg)
         self.closing_since = time.monotonic()
         self.running = False
