@@ -275,6 +275,50 @@ def test_paced_run_holds_the_wall_clock_and_reports_lateness(tmp_path):
     assert flight.real_time_factor == 0.5 and flight.late_steps >= 0
 
 
+LATCHED = {t.name for t in TOPICS.values() if t.qos == "latched"}
+
+
+def test_a_plain_rclpy_subscriber_reads_every_topic_of_a_live_run(tmp_path):
+    """The nodes publish CDR bytes of their own (rocket_core.ros.cdr): an ordinary rclpy subscriber in
+    another process, deserialising with rclpy, gets every topic, the messages the recorder wrote
+    (from the step it joined), with the fields the schedule says. Paced at real time, as a stack in the
+    loop is fed: a subscriber slower than the graph loses what falls out of a publisher's history
+    (KEEP_LAST), as with any ROS 2 publisher."""
+    import json
+    cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
+                         tmp_path / "live.yaml", {"mission.name": "live", "mission.max_time_s": 2.0,
+                                                  "mission.real_time_factor": 1.0})
+    env = dict(os.environ, ROS_DOMAIN_ID="181")
+    out = tmp_path / "listened.json"
+    listener = subprocess.Popen([sys.executable, str(Path(__file__).parent / "tools" / "listen_all.py"), str(out)],
+                                env=env, stdout=subprocess.PIPE, text=True)
+    try:
+        assert listener.stdout.readline().strip() == "listening"
+        res = run_graph(cfg, runs_dir=str(tmp_path / "runs"), domain_id=181, quiet=True)
+        assert res.code == 0, res.message
+        listener.wait(timeout=30)
+    finally:
+        listener.kill()
+    got = json.loads(out.read_text())
+    recorded = {k: [mcap_io.stamp_ns(raw) for _, raw in v] for k, v in read_all(res.mcap).items()}
+    assert set(recorded) == {t.name for t in TOPICS.values()}
+    assert len(recorded["/rocket/state"]) == 201
+    # the graph does not wait for a subscriber that is not a participant: it gets what is published
+    # once it is matched (here from within the first steps), then every message, none lost
+    first = got["stamps"]["/rocket/state"][0]
+    assert first <= 10 * 10_000_000
+    for topic, st in recorded.items():
+        if topic == "/lockstep/recorder_ack":
+            st = st + [0]                     # 'recorder:closed', sent once the file is closed
+        assert sorted(got["stamps"][topic]) == sorted(s for s in st if s >= first or topic in LATCHED), topic
+    steps = len(recorded["/rocket/state"])
+    seen = got["seen"]
+    assert seen["/rocket/state"]["step"] == steps - 1 and seen["/rocket/state"]["frame_id"] == "ecef"
+    assert seen["/imu/data"]["orientation_cov0"] == -1.0 and seen["/imu/data"]["accel_z"] != 0.0
+    assert seen["/ground_truth/odom"]["child_frame_id"] == "base_link"
+    assert seen["/rocket/environment"]["frame_id"] == "ned"
+
+
 def _gone_within(cfg: Path, limit_s: float) -> bool:
     t0 = time.monotonic()
     while time.monotonic() - t0 < limit_s:

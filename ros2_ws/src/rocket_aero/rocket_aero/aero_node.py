@@ -18,12 +18,11 @@ class AeroNode(Participant):
         self.model = AeroModel.from_config(self.cfg, mass)
         self.elastic, self.es = aeroelastic.build(self.cfg, mass)
 
-    def on_step(self, step, msgs):
-        state = cv.state_from_msg(msgs["state"], self.dt)
-        env = cv.env_from_msg(msgs["environment"], self.dt)
-        self.es, (aero, elastic) = self.elastic.step(self.es, state, self.model.step(state, env))
-        self.publish("aero_loads", cv.aero_to_msg(aero))
-        self.publish("aeroelastic", cv.elastic_to_msg(elastic))
+    def on_step(self, step, inputs):
+        state = inputs["state"]
+        self.es, (aero, elastic) = self.elastic.step(self.es, state, self.model.step(state, inputs["environment"]))
+        self.publish("aero_loads", cv.aero_to_cdr(aero))
+        self.publish("aeroelastic", cv.elastic_to_cdr(elastic))
 
 
 def main():

@@ -53,20 +53,12 @@ class RecorderNode(Node):
                 return
             self.bag.write(name, data)
             if key == "state":
-                step = self._state_step(data)
+                step = cv.STATE.decode(data)[cv.STEP]
                 if acknowledges(step):
-                    self.ack_pub.publish(cv.ack(step, stamp_ns(data) * 1e-9, "recorder"))
+                    self.ack_pub.publish(cv.ack_to_cdr(step, stamp_ns(data) * 1e-9, "recorder"))
             elif key == "status":
                 self._on_status(data)
         return cb
-
-    @staticmethod
-    def _state_step(data: bytes) -> int:
-        # RocketState: header (stamp 8 bytes, frame_id string) then uint64 step (8-aligned)
-        n = int.from_bytes(data[12:16], "little")      # frame_id length incl. NUL
-        off = 16 + n - 4                               # payload offset (after the 4-byte encapsulation)
-        off = (off + 7) // 8 * 8
-        return int.from_bytes(data[4 + off:12 + off], "little")
 
     def _on_status(self, data):
         from rclpy.serialization import deserialize_message
@@ -88,7 +80,7 @@ class RecorderNode(Node):
             return
         if not self.is_ready:
             if self.ready_pub.get_subscription_count() >= 1 and self.ack_pub.get_subscription_count() >= 1:
-                self.ready_pub.publish(cv.ack(StepAck.READY, 0.0, "recorder"))
+                self.ready_pub.publish(cv.ack_to_cdr(StepAck.READY, 0.0, "recorder"))
                 self.is_ready = True
             return
         if self.final_since is None:
@@ -97,7 +89,7 @@ class RecorderNode(Node):
         if (self.final_step is not None and self._drained()) or waited > (DRAIN_TIMEOUT_S if self.final_step
                                                                            is not None else 0.5):
             self.close()
-            self.ack_pub.publish(cv.ack(self.final_step or 0, 0.0, "recorder:closed"))
+            self.ack_pub.publish(cv.ack_to_cdr(self.final_step or 0, 0.0, "recorder:closed"))
             self.exit_at = time.monotonic() + 0.5
 
     def close(self):

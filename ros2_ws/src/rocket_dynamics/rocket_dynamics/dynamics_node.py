@@ -23,6 +23,7 @@ from rosgraph_msgs.msg import Clock
 
 from rocket_core.pacing import LATE_TOLERANCE_S, Pacer, Progress, phase_name
 from rocket_core.ros import conversions as cv
+from rocket_core.ros.cdr import codec
 from rocket_core.ros.participant import (EXIT_ERROR, EXIT_OK, EXIT_TIMEOUT, load_node_config, msg_class,
                                          spin_node, steady_timer, wait_matched)
 from rocket_core.ros.qos import topic_profile
@@ -31,6 +32,7 @@ from rocket_core.schedule import (ACK_TOPICS, PARTICIPANTS, TOPICS, inputs_of, n
 
 from .model import build
 
+CLOCK = codec(Clock)
 STARTUP_TIMEOUT_S = 90.0
 CLOSE_TIMEOUT_S = 20.0
 
@@ -50,13 +52,12 @@ class DynamicsNode(Node):
         self.t_late_log = -1e9
         outs = {k: msg_class(TOPICS[k].type) for k in outputs_of("dynamics") + ("status",)}
         self.pubs = {k: self.create_publisher(c, TOPICS[k].name, topic_profile(k)) for k, c in outs.items()}
-        self.expected = {k: len(subscribers_of(k)) for k in outs}
-        self.expected["status"] = len(TOPICS["status"].consumers)
+        self.expected = {k: set(subscribers_of(k)) for k in outs}
         ins = {k: msg_class(TOPICS[k].type) for k in inputs_of("dynamics")}
         self.buf = {k: {} for k in ins if k not in ACK_TOPICS}
         self.acked = {k: -1 for k in ACK_TOPICS}
         for k, c in ins.items():
-            self.create_subscription(c, TOPICS[k].name, self._make_cb(k), topic_profile(k))
+            self.create_subscription(c, TOPICS[k].name, self._make_cb(k), topic_profile(k), raw=True)
         self.ready = set()
         self.create_subscription(StepAck, TOPICS["ready"].name, self._on_ready, topic_profile("ready"))
         self.pending = []
@@ -70,15 +71,23 @@ class DynamicsNode(Node):
 
     # ------------------------------------------------------------------ inputs
     def _make_cb(self, key):
-        def cb(msg):
-            if key == "recorder_ack" and msg.participant == "recorder:closed":
-                self.get_logger().info("recorder closed the MCAP file; dynamics exits")
-                self.exit_code = self.final_code
-                return
-            if key in ACK_TOPICS:
-                self.acked[key] = max(self.acked[key], msg.step)
-            else:
-                self.buf[key][msg.step] = msg
+        """Raw CDR in: acks keep their step, loads and environment their model data by step."""
+        if key in ACK_TOPICS:
+            def cb(data):
+                v = cv.ACK.decode(data)
+                if key == "recorder_ack" and v[-1] == "recorder:closed":
+                    self.get_logger().info("recorder closed the MCAP file; dynamics exits")
+                    self.exit_code = self.final_code
+                    return
+                self.acked[key] = max(self.acked[key], v[cv.STEP])
+                if self.running:
+                    self._try_advance()
+            return cb
+        codec, read = cv.READERS[key]
+
+        def cb(data):
+            v = codec.decode(data)
+            self.buf[key][v[cv.STEP]] = read(v, self.dt)
             if self.running:
                 self._try_advance()
         return cb
@@ -106,13 +115,13 @@ class DynamicsNode(Node):
     # ------------------------------------------------------------------ lockstep
     def _publish_step(self):
         vs = self.model.observe(self.s)
-        state, clock = cv.state_to_msg(vs), Clock(clock=cv.stamp(vs.t))
+        state, clock = cv.state_to_cdr(vs), CLOCK.encode(cv.stamp_pair(vs.t))
         if self.pacer is not None:
             self._hold(vs.step)
         self.pubs["state"].publish(state)          # state first: it is on the critical path
         self.pubs["clock"].publish(clock)
         for e in self.pending:
-            self.pubs["events"].publish(cv.event_to_msg(e))
+            self.pubs["events"].publish(cv.event_to_cdr(e))
         self.pending = []
         self.t_wait = time.monotonic()
         if self.progress.due():         # the phase is worked out only for the line of this second
@@ -145,9 +154,7 @@ class DynamicsNode(Node):
             self._try_advance()
             return
         b = self.buf
-        aero = cv.aero_from_msg(b["aero_loads"].pop(k), self.dt)
-        rec = cv.recovery_from_msg(b["recovery_loads"].pop(k), self.dt)
-        env = cv.env_from_msg(b["environment"].pop(k), self.dt)
+        aero, rec, env = b["aero_loads"].pop(k), b["recovery_loads"].pop(k), b["environment"].pop(k)
         self.chutes = (rec.drogue_deployed, rec.main_deployed)
         try:
             self.s, self.pending = self.model.advance(self.s, aero, rec, env)
@@ -185,7 +192,7 @@ class DynamicsNode(Node):
             return
         if not self.running:
             want = set(PARTICIPANTS) - {"dynamics"}
-            unmatched = wait_matched(self.pubs, self.expected)
+            unmatched = wait_matched(self, self.pubs, self.expected)
             if want <= self.ready and not unmatched:
                 self.get_logger().info(f"all participants ready after {now - self.t0:.1f} s; starting lockstep")
                 self.running = True

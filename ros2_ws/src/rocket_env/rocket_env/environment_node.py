@@ -14,10 +14,9 @@ class EnvironmentNode(Participant):
         super().__init__("environment")
         self.model, self.es = build(self.cfg)
 
-    def on_step(self, step, msgs):
-        state = cv.state_from_msg(msgs["state"], self.dt)
-        self.es, env = self.model.step(self.es, state)
-        self.publish("environment", cv.env_to_msg(env))
+    def on_step(self, step, inputs):
+        self.es, env = self.model.step(self.es, inputs["state"])
+        self.publish("environment", cv.env_to_cdr(env))
 
 
 def main():

@@ -14,13 +14,11 @@ class RecoveryNode(Participant):
         super().__init__("recovery")
         self.model, self.rs = build(self.cfg)
 
-    def on_step(self, step, msgs):
-        state = cv.state_from_msg(msgs["state"], self.dt)
-        env = cv.env_from_msg(msgs["environment"], self.dt)
-        self.rs, (out, events) = self.model.step(self.rs, state, env)
+    def on_step(self, step, inputs):
+        self.rs, (out, events) = self.model.step(self.rs, inputs["state"], inputs["environment"])
         for e in events:
-            self.publish("events", cv.event_to_msg(e))
-        self.publish("recovery_loads", cv.recovery_to_msg(out))
+            self.publish("events", cv.event_to_cdr(e))
+        self.publish("recovery_loads", cv.recovery_to_cdr(out))
 
 
 def main():

@@ -1,4 +1,8 @@
-"""Sensor samples -> standard messages (sensor_msgs, nav_msgs) in REP-103 / REP-145 form."""
+"""Sensor samples -> standard messages (sensor_msgs, nav_msgs) in REP-103 / REP-145 form, as CDR bytes.
+
+Each function returns the serialised message (rocket_core.ros.cdr), which the node publishes as is;
+the flat values follow the message's fields in order (the codec's ``names``).
+"""
 from __future__ import annotations
 
 import math
@@ -7,90 +11,60 @@ from geometry_msgs.msg import TwistWithCovarianceStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import FluidPressure, Imu, MagneticField, NavSatFix, NavSatStatus
 
-from rocket_core.ros.conversions import stamp
+from rocket_core.ros.cdr import codec
+from rocket_core.ros.conversions import stamp_pair
+
+IMU, GNSS, GNSS_VELOCITY, BARO, MAG, ODOMETRY = (codec(c) for c in (Imu, NavSatFix, TwistWithCovarianceStamped,
+                                                                    FluidPressure, MagneticField, Odometry))
+_NO_ORIENTATION = (0.0, 0.0, 0.0, 1.0, -1.0) + (0.0,) * 8    # identity, covariance[0] = -1: not reported
+_ZERO36 = (0.0,) * 36
 
 
-def imu_to_msg(s) -> Imu:
-    m = Imu()
-    m.header.stamp = stamp(s.t)
-    m.header.frame_id = s.frame_id
-    m.orientation.w = 1.0
-    m.orientation_covariance[0] = -1.0          # orientation not reported
-    m.angular_velocity.x, m.angular_velocity.y, m.angular_velocity.z = s.angular_velocity
-    m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z = s.linear_acceleration
-    for i in (0, 4, 8):
-        m.angular_velocity_covariance[i] = s.gyro_variance
-        m.linear_acceleration_covariance[i] = s.accel_variance
-    return m
+def _diagonal3(var: float) -> tuple:
+    return (var, 0.0, 0.0, 0.0, var, 0.0, 0.0, 0.0, var)
 
 
-def gnss_to_msg(g) -> NavSatFix:
-    m = NavSatFix()
-    m.header.stamp = stamp(g.t)
-    m.header.frame_id = g.frame_id
-    m.status.status = g.status
-    m.status.service = NavSatStatus.SERVICE_GPS
-    m.latitude, m.longitude, m.altitude = g.latitude_deg, g.longitude_deg, g.altitude_m
-    m.position_covariance[0], m.position_covariance[4], m.position_covariance[8] = g.variance_enu
-    m.position_covariance_type = (NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN if g.status == 0
-                                  else NavSatFix.COVARIANCE_TYPE_UNKNOWN)
-    return m
+def imu_to_cdr(s) -> bytes:
+    return IMU.encode((*stamp_pair(s.t), s.frame_id, *_NO_ORIENTATION, *s.angular_velocity,
+                       *_diagonal3(s.gyro_variance), *s.linear_acceleration, *_diagonal3(s.accel_variance)))
 
 
-def gnss_velocity_to_msg(g) -> TwistWithCovarianceStamped:
+def gnss_to_cdr(g) -> bytes:
+    ve, vn, vu = g.variance_enu
+    kind = NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN if g.status == 0 else NavSatFix.COVARIANCE_TYPE_UNKNOWN
+    return GNSS.encode((*stamp_pair(g.t), g.frame_id, g.status, NavSatStatus.SERVICE_GPS, g.latitude_deg,
+                        g.longitude_deg, g.altitude_m, ve, 0.0, 0.0, 0.0, vn, 0.0, 0.0, 0.0, vu, kind))
+
+
+def gnss_velocity_to_cdr(g) -> bytes:
     """ENU velocity of the fix (the ublox_gps driver's fix_velocity convention); NaN without a fix."""
-    m = TwistWithCovarianceStamped()
-    m.header.stamp = stamp(g.t)
-    m.header.frame_id = g.frame_id
-    v = m.twist.twist.linear
-    v.x, v.y, v.z = g.velocity_enu
     var = g.velocity_variance
-    for i in (0, 7, 14):
-        m.twist.covariance[i] = var
-    for i in (21, 28, 35):
-        m.twist.covariance[i] = -1.0 if not math.isnan(var) else math.nan   # angular: not measured
-    return m
+    ang = -1.0 if not math.isnan(var) else math.nan          # angular: not measured
+    cov = [0.0] * 36
+    cov[0] = cov[7] = cov[14] = var
+    cov[21] = cov[28] = cov[35] = ang
+    return GNSS_VELOCITY.encode((*stamp_pair(g.t), g.frame_id, *g.velocity_enu, 0.0, 0.0, 0.0, *cov))
 
 
-def baro_to_msg(b) -> FluidPressure:
-    m = FluidPressure()
-    m.header.stamp = stamp(b.t)
-    m.header.frame_id = b.frame_id
-    m.fluid_pressure = b.pressure_pa
-    m.variance = b.variance
-    return m
+def baro_to_cdr(b) -> bytes:
+    return BARO.encode((*stamp_pair(b.t), b.frame_id, b.pressure_pa, b.variance))
 
 
-def mag_to_msg(s) -> MagneticField:
-    m = MagneticField()
-    m.header.stamp = stamp(s.t)
-    m.header.frame_id = s.frame_id
-    m.magnetic_field.x, m.magnetic_field.y, m.magnetic_field.z = s.field_t
-    for i in (0, 4, 8):
-        m.magnetic_field_covariance[i] = s.variance
-    return m
+def mag_to_cdr(s) -> bytes:
+    return MAG.encode((*stamp_pair(s.t), s.frame_id, *s.field_t, *_diagonal3(s.variance)))
 
 
-def nav_to_msg(o) -> Odometry:
-    """A navigation solution (NavOdometry) as nav_msgs/Odometry with its covariance."""
-    m = truth_to_msg(o)
-    m.pose.covariance = list(o.pose_covariance)
-    m.twist.covariance = list(o.twist_covariance)
-    return m
+def _odometry(o, pose_covariance, twist_covariance, angular) -> bytes:
+    w, x, y, z = o.orientation_flu_enu
+    return ODOMETRY.encode((*stamp_pair(o.t), "map", "base_link", *o.position_enu, x, y, z, w, *pose_covariance,
+                            *o.velocity_flu, *angular, *twist_covariance))
 
 
-def truth_to_msg(o) -> Odometry:
-    m = Odometry()
-    m.header.stamp = stamp(o.t)
-    m.header.frame_id = "map"
-    m.child_frame_id = "base_link"
-    p = m.pose.pose.position
-    p.x, p.y, p.z = o.position_enu
-    q = m.pose.pose.orientation
-    q.w, q.x, q.y, q.z = o.orientation_flu_enu
-    v = m.twist.twist.linear
-    v.x, v.y, v.z = o.velocity_flu
-    if hasattr(o, "angular_velocity_flu"):
-        w = m.twist.twist.angular
-        w.x, w.y, w.z = o.angular_velocity_flu
-    return m
+def nav_to_cdr(o) -> bytes:
+    """A navigation solution (NavOdometry) as nav_msgs/Odometry with its covariance (no angular rate)."""
+    return _odometry(o, o.pose_covariance, o.twist_covariance, (0.0, 0.0, 0.0))
+
+
+def truth_to_cdr(o) -> bytes:
+    """Ground truth (TruthOdometry) as nav_msgs/Odometry, covariances zero."""
+    return _odometry(o, _ZERO36, _ZERO36, o.angular_velocity_flu)

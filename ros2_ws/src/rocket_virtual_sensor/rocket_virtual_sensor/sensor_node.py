@@ -19,24 +19,24 @@ class SensorNode(Participant):
         earth = earth_from_config(self.cfg)
         self.model = SensorModel.from_config(self.cfg, earth.omega, build_navigation(self.cfg, earth))
 
-    def on_step(self, step, msgs):
-        state = cv.state_from_msg(msgs["state"], self.dt)
-        out = self.model.step(state, cv.env_from_msg(msgs["environment"], self.dt))
+    def on_step(self, step, inputs):
+        state = inputs["state"]
+        out = self.model.step(state, inputs["environment"])
         for s in out.imu:
-            self.publish("imu", sc.imu_to_msg(s))
+            self.publish("imu", sc.imu_to_cdr(s))
         if out.gnss is not None:
-            self.publish("gnss", sc.gnss_to_msg(out.gnss))
-            self.publish("gnss_vel", sc.gnss_velocity_to_msg(out.gnss))
+            self.publish("gnss", sc.gnss_to_cdr(out.gnss))
+            self.publish("gnss_vel", sc.gnss_velocity_to_cdr(out.gnss))
         if out.baro is not None:
-            self.publish("baro", sc.baro_to_msg(out.baro))
+            self.publish("baro", sc.baro_to_cdr(out.baro))
         if out.mag is not None:
-            self.publish("mag", sc.mag_to_msg(out.mag))
+            self.publish("mag", sc.mag_to_cdr(out.mag))
         if out.nav is not None:
-            self.publish("nav", sc.nav_to_msg(out.nav))
-            self.publish("dead_reckoning", sc.nav_to_msg(out.dead_reckoning))
-        self.publish("ground_truth", sc.truth_to_msg(out.truth))
+            self.publish("nav", sc.nav_to_cdr(out.nav))
+            self.publish("dead_reckoning", sc.nav_to_cdr(out.dead_reckoning))
+        self.publish("ground_truth", sc.truth_to_cdr(out.truth))
         if acknowledges(step):
-            self.publish("sensor_ack", cv.ack(step, state.t, "virtual_sensor"))
+            self.publish("sensor_ack", cv.ack_to_cdr(step, state.t, "virtual_sensor"))
 
 
 def main():

@@ -1,7 +1,8 @@
 """The lockstep participant: the shared node shell of environment, aero, recovery and sensor.
 
-A participant subscribes to its inputs, buffers them by step, and when every input of
-step k has arrived calls the model step and publishes its outputs stamped t_k. It
+A participant subscribes to its inputs (raw CDR, decoded by rocket_core.ros.conversions into the
+models' data), buffers them by step, and when every input of step k has arrived calls the model
+step and publishes its outputs stamped t_k (CDR bytes). It
 announces itself on /lockstep/ready (latched) once every one of its publishers is
 matched by all the subscribers the schedule names, so the run starts only when no
 message can be lost. It stops when /lockstep/status says the run ended, and on its own
@@ -20,6 +21,7 @@ import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from rclpy.task import Future
 from rcl_interfaces.msg import ParameterDescriptor
 from rocket_msgs.msg import RunStatus, StepAck
 
@@ -30,6 +32,7 @@ from . import conversions as cv
 from .qos import topic_profile
 
 EXIT_OK, EXIT_CONFIG, EXIT_TIMEOUT, EXIT_ERROR = 0, 2, 3, 1
+WATCH_S = 0.05
 BACKSTOP_MARGIN_S = 3.0
 
 
@@ -46,9 +49,22 @@ def msg_class(type_name: str):
     return getattr(importlib.import_module(f"{pkg}.msg"), name)
 
 
-def wait_matched(pubs: dict, counts: dict) -> list:
-    """Topic keys whose publisher is matched by fewer subscribers than expected."""
-    return [k for k, p in pubs.items() if p.get_subscription_count() < counts[k]]
+def wait_matched(node: Node, pubs: dict, required: dict) -> list:
+    """Topic keys whose publisher is not yet matched by every subscriber it must reach.
+
+    ``required`` names, per topic key, the participants (node names) that subscribe to it. A count
+    alone is not enough: any other subscriber on the topic (a user's stack, a second recorder) would
+    make up the number while a participant is still unmatched, and the participant would miss step 0.
+    So the named participants must be among the subscriptions discovered on the topic, and the
+    publisher matched by at least as many subscriptions as were discovered.
+    """
+    out = []
+    for k, p in pubs.items():
+        found = node.get_subscriptions_info_by_topic(p.topic_name)
+        if not required[k] <= {i.node_name for i in found} or p.get_subscription_count() < max(len(found),
+                                                                                              len(required[k])):
+            out.append(k)
+    return out
 
 
 def steady_timer(node: Node, period: float, cb):
@@ -75,11 +91,11 @@ class Participant(Node):
         self.dt = self.cfg.mission.exchange_step_s
         self.timeout = self.cfg.mission.participant_timeout_s
         self.pubs = {k: self.create_publisher(cls, TOPICS[k].name, topic_profile(k)) for k, cls in outputs.items()}
-        self.expected = {k: len(subscribers_of(k)) for k in outputs}
+        self.expected = {k: set(subscribers_of(k)) for k in outputs}
         self.ready_pub = self.create_publisher(StepAck, TOPICS["ready"].name, topic_profile("ready"))
         self.inputs = tuple(inputs)
         self.buf = {}
-        self.subs = [self.create_subscription(cls, TOPICS[k].name, self._make_cb(k), topic_profile(k))
+        self.subs = [self.create_subscription(cls, TOPICS[k].name, self._make_cb(k), topic_profile(k), raw=True)
                      for k, cls in inputs.items()]
         self.create_subscription(RunStatus, TOPICS["status"].name, self._on_status, topic_profile("status"))
         self.is_ready = False
@@ -89,25 +105,29 @@ class Participant(Node):
 
     # ------------------------------------------------------------------ protocol
     def _make_cb(self, key):
-        def cb(msg):
+        codec, read = cv.READERS[key]
+
+        def cb(data):
             self.last_input = time.monotonic()
             self.started = True
-            entry = self.buf.setdefault(msg.step, {})
-            entry[key] = msg
+            values = codec.decode(data)
+            step = values[cv.STEP]
+            entry = self.buf.setdefault(step, {})
+            entry[key] = read(values, self.dt)
             if len(entry) == len(self.inputs):
-                del self.buf[msg.step]
+                del self.buf[step]
                 try:
-                    self.on_step(msg.step, entry)
+                    self.on_step(step, entry)
                 except Exception as exc:  # a model failure ends the run with its reason
-                    self.get_logger().fatal(f"{self.participant}: step {msg.step} failed: {exc!r}")
+                    self.get_logger().fatal(f"{self.participant}: step {step} failed: {exc!r}")
                     self.exit_code = EXIT_ERROR
         return cb
 
     def _tick(self):
         if not self.is_ready:
-            missing = wait_matched(self.pubs, self.expected)
+            missing = wait_matched(self, self.pubs, self.expected)
             if not missing and self.ready_pub.get_subscription_count() >= 1:
-                self.ready_pub.publish(cv.ack(StepAck.READY, 0.0, self.participant))
+                self.ready_pub.publish(cv.ack_to_cdr(StepAck.READY, 0.0, self.participant))
                 self.is_ready = True
                 self.last_input = time.monotonic()
             return
@@ -126,10 +146,12 @@ class Participant(Node):
         if msg.status in (RunStatus.FINISHED, RunStatus.ABORTED):
             self.exit_code = EXIT_OK
 
-    def publish(self, key, msg):
-        self.pubs[key].publish(msg)
+    def publish(self, key, data: bytes):
+        """Publish a serialised message (rocket_core.ros.conversions' *_to_cdr)."""
+        self.pubs[key].publish(data)
 
-    def on_step(self, step: int, msgs: dict):  # pragma: no cover - overridden
+    def on_step(self, step: int, inputs: dict):  # pragma: no cover - overridden
+        """Step k's inputs, by topic key, as model data (VehicleState, EnvironmentSample, ...)."""
         raise NotImplementedError
 
 
@@ -165,11 +187,20 @@ def spin_node(factory) -> int:
             prof.enable()
         # started by the launcher: end when it is gone (re-parented), so no node outlives it
         launcher = int(os.environ.get("ROCKET_TWIN_LAUNCHER_PID", "0") or 0)
-        while rclpy.ok() and node.exit_code is None:
-            executor.spin_once(timeout_sec=0.1)
-            if launcher and os.getppid() != launcher:
+        done = Future()
+
+        def _watch():
+            if node.exit_code is None and launcher and os.getppid() != launcher:
                 node.get_logger().error(f"the launcher (pid {launcher}) is gone; stopping")
                 node.exit_code = EXIT_ERROR
+            if node.exit_code is not None and not done.done():
+                done.set_result(node.exit_code)
+        # the executor runs the callbacks back to back in C++ (no Python loop between them); the
+        # exit code, set by a callback or the SIGINT handler, is looked at every WATCH_S
+        steady_timer(node, WATCH_S, _watch)
+        while rclpy.ok() and not done.done():
+            # with no timeout this EventsExecutor (rclpy 7.1) never runs a callback: bounded slices
+            executor.spin_until_future_complete(done, timeout_sec=1.0)
         if prof is not None:
             prof.disable()
             prof.dump_stats(os.path.join(os.environ["ROCKET_TWIN_PROFILE_DIR"], f"{node.get_name()}.prof"))
