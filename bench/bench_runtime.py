@@ -1,5 +1,7 @@
-"""Benchmark: real-time factor of the node graph in lockstep, wall time of the in-process
-runner, and the co-simulation error of each exchange scheme against the monolithic reference.
+"""Benchmark: real-time factor of the node graph in lockstep with the CPU per step of each node,
+the same against the transport floor (the six processes exchanging the same messages with no
+physics, bench/floor_nodes.py), wall time of the in-process runner, and the co-simulation error of
+each exchange scheme against the monolithic reference.
 
     make bench                       # = python bench/bench_runtime.py
     python bench/bench_runtime.py --repeats 3 --out bench/results/runtime.json
@@ -37,21 +39,69 @@ def lockstep_seconds(log: Path) -> float:
     return stamps["end"] - stamps["start"]
 
 
-def bench_graph(repeats: int, tmp: Path):
+NODES = ("dynamics", "environment", "aero", "recovery", "virtual_sensor", "recorder")
+CPU_RE = re.compile(r"cpu user ([0-9.]+) s sys ([0-9.]+) s")
+
+
+def node_cpu_s(run_dir: Path) -> dict:
+    """CPU seconds (user + sys) of each node process, from the line every node logs at exit."""
+    out = {}
+    for n in NODES:
+        m = CPU_RE.search((run_dir / "logs" / f"{n}.log").read_text(errors="replace"))
+        out[n] = float(m.group(1)) + float(m.group(2))
+    return out
+
+
+def _graph_row(res, label: str):
     from rocket_bringup.flight_from_mcap import flight_from_mcap
+    if res.code != 0:
+        raise SystemExit(f"{label} run failed: {res.message}")
+    sim = flight_from_mcap(res.mcap).t[-1]
+    ls = lockstep_seconds(res.run_dir / "logs" / "dynamics.log")
+    steps = int(round(sim / 0.01)) + 1
+    cpu = node_cpu_s(res.run_dir)
+    row = {"sim_s": sim, "wall_total_s": res.wall_s, "wall_lockstep_s": ls, "rtf_lockstep": sim / ls,
+           "rtf_total": sim / res.wall_s, "steps": steps, "us_per_step": 1e6 * ls / steps,
+           "cpu_us_per_step": {n: 1e6 * c / steps for n, c in cpu.items()},
+           "cpu_us_per_step_all": 1e6 * sum(cpu.values()) / steps}
+    print(f"  {label}: {sim:.2f} s simulated, lockstep {ls:.1f} s wall -> {sim / ls:.2f}x real time "
+          f"({row['us_per_step']:.0f} us per step; CPU of all nodes {row['cpu_us_per_step_all']:.0f} us per step)",
+          flush=True)
+    return row
+
+
+def bench_graph(repeats: int, tmp: Path):
+    """The default mission through the node graph, then the transport floor replaying its recording,
+    alternated so that both see the same machine."""
     from rocket_bringup.launcher import run_graph
-    rows = []
+    graph, floor = [], []
+    recording = None
     for i in range(repeats):
-        res = run_graph(CONFIG, name=f"bench{i}", runs_dir=str(tmp), domain_id=191 + i)
-        if res.code != 0:
-            raise SystemExit(f"graph run failed: {res.message}")
-        sim = flight_from_mcap(res.mcap).t[-1]
-        ls = lockstep_seconds(res.run_dir / "logs" / "dynamics.log")
-        rows.append({"sim_s": sim, "wall_total_s": res.wall_s, "wall_lockstep_s": ls, "rtf_lockstep": sim / ls,
-                     "rtf_total": sim / res.wall_s, "steps": int(round(sim / 0.01)) + 1})
-        print(f"  graph run {i}: {sim:.2f} s simulated, lockstep {ls:.1f} s wall -> {sim / ls:.2f}x real time "
-              f"({sim / res.wall_s:.2f}x including start-up and post-processing)", flush=True)
-    return rows
+        res = run_graph(CONFIG, name=f"bench{i}", runs_dir=str(tmp), domain_id=191 + i, quiet=True)
+        graph.append(_graph_row(res, f"graph run {i}"))
+        recording = recording or res.mcap
+        res = run_graph(CONFIG, name=f"floor{i}", runs_dir=str(tmp), domain_id=201 + i, quiet=True,
+                        node_command=lambda name: [sys.executable, str(ROOT / "bench" / "floor_nodes.py"), name],
+                        env={"ROCKET_TWIN_FLOOR_MCAP": str(recording)})
+        floor.append(_graph_row(res, f"floor run {i}"))
+    return graph, floor
+
+
+def _median_row(rows):
+    return {"rtf_lockstep": statistics.median(r["rtf_lockstep"] for r in rows),
+            "rtf_total": statistics.median(r["rtf_total"] for r in rows),
+            "us_per_step": statistics.median(r["us_per_step"] for r in rows),
+            "cpu_us_per_step": {n: statistics.median(r["cpu_us_per_step"][n] for r in rows) for n in NODES},
+            "cpu_us_per_step_all": statistics.median(r["cpu_us_per_step_all"] for r in rows)}
+
+
+def print_table(g, f):
+    print(f"\n{'':<18}{'graph':>12}{'transport floor':>18}")
+    print(f"{'real-time factor':<18}{g['rtf_lockstep']:>11.2f}x{f['rtf_lockstep']:>17.2f}x")
+    print(f"{'wall us / step':<18}{g['us_per_step']:>12.0f}{f['us_per_step']:>18.0f}")
+    for n in NODES:
+        print(f"{'CPU ' + n:<18}{g['cpu_us_per_step'][n]:>12.0f}{f['cpu_us_per_step'][n]:>18.0f}")
+    print(f"{'CPU all nodes':<18}{g['cpu_us_per_step_all']:>12.0f}{f['cpu_us_per_step_all']:>18.0f}")
 
 
 def bench_inprocess(repeats: int):
@@ -111,15 +161,19 @@ def main(argv=None):
     if not args.skip_graph:
         print("node graph (lockstep, default exchange step 10 ms)", flush=True)
         with tempfile.TemporaryDirectory() as tmp:
-            rows = bench_graph(args.repeats, Path(tmp))
-        result["graph"] = {"runs": rows,
-                           "median_rtf_lockstep": statistics.median(r["rtf_lockstep"] for r in rows),
-                           "median_rtf_total": statistics.median(r["rtf_total"] for r in rows),
-                           "median_us_per_step": statistics.median(1e6 * r["wall_lockstep_s"] / r["steps"]
-                                                                   for r in rows)}
-        g = result["graph"]
-        print(f"graph median: {g['median_rtf_lockstep']:.2f}x real time in lockstep "
-              f"({g['median_us_per_step']:.0f} us per step), {g['median_rtf_total']:.2f}x end to end")
+            rows, floor = bench_graph(args.repeats, Path(tmp))
+        result["graph"] = {"runs": rows, "median": _median_row(rows)}
+        result["transport_floor"] = {
+            "what": "the same six node processes, topics, QoS, raw CDR and recorder, each publishing per step "
+                    "the bytes its real counterpart published in the graph run's recording (bench/floor_nodes.py): "
+                    "no physics",
+            "runs": floor, "median": _median_row(floor)}
+        g, f = result["graph"]["median"], result["transport_floor"]["median"]
+        print(f"graph median: {g['rtf_lockstep']:.2f}x real time in lockstep ({g['us_per_step']:.0f} us per "
+              f"step), {g['rtf_total']:.2f}x end to end; transport floor {f['rtf_lockstep']:.2f}x "
+              f"({f['us_per_step']:.0f} us per step)")
+        print_table(g, f)
+        print("(CPU per step: each process's CPU over the whole run, start-up included, / steps)")
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2))
     print(f"wrote {args.out}")

@@ -113,8 +113,11 @@ class GraphResult:
 class Graph:
     """A running node graph."""
 
-    def __init__(self, config_path: Path, run_dir: Path, domain_id: int):
+    def __init__(self, config_path: Path, run_dir: Path, domain_id: int, node_command=None):
         self.config_path = Path(config_path).resolve()
+        # participant -> the command that starts it (the installed executable; bench/floor_nodes.py
+        # for the transport-floor benchmark)
+        self.node_command = node_command or (lambda name: [str(find_executable(*EXECUTABLES[name]))])
         self.run_dir = run_dir
         self.log_dir = run_dir / "logs"
         self.log_dir.mkdir(parents=True, exist_ok=True)
@@ -128,8 +131,7 @@ class Graph:
 
     def start(self):
         for name in PARTICIPANTS:
-            pkg, exe = EXECUTABLES[name]
-            cmd = [str(find_executable(pkg, exe)), "--ros-args", "-p", f"config_file:={self.config_path}"]
+            cmd = self.node_command(name) + ["--ros-args", "-p", f"config_file:={self.config_path}"]
             if name == "recorder":
                 cmd += ["-p", f"run_dir:={self.run_dir.resolve()}"]
             log = open(self.log_dir / f"{name}.log", "wb")
@@ -204,12 +206,14 @@ def preflight(cfg):
 
 
 def run_graph(config_path, name: str | None = None, runs_dir: str | None = None, domain_id: int | None = None,
-              wall_timeout_s: float | None = None, quiet: bool = False) -> GraphResult:
+              wall_timeout_s: float | None = None, quiet: bool = False, node_command=None,
+              env: dict | None = None) -> GraphResult:
     """Fly the mission of `config_path` through the node graph and record it.
 
     Returns a :class:`GraphResult`; its ``code`` is 0 for a completed flight, 2 for an
     invalid config, 130 / 143 / 129 after SIGINT / SIGTERM / SIGHUP (``STOP_SIGNALS``), and 1 when a
-    node failed (``failed_node`` names it).
+    node failed (``failed_node`` names it). ``node_command`` (participant -> argv) replaces the
+    installed executables and ``env`` adds to the nodes' environment (the benchmarks' transport floor).
     """
     t0 = time.monotonic()
     cfg = load_config(config_path)      # raises ConfigError before anything starts
@@ -223,7 +227,8 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
         if stale.exists():
             stale.unlink()
     domain = domain_id if domain_id is not None else 10 + os.getpid() % 200
-    graph = Graph(config_path, run_dir, domain)
+    graph = Graph(config_path, run_dir, domain, node_command)
+    graph.env.update(env or {})
     view = None if quiet else ProgressView(graph.log_dir / "dynamics.log")
     interrupted = {"flag": None}
 

@@ -11,6 +11,7 @@ with an error naming the silent node and topic when no input arrives for
 """
 from __future__ import annotations
 
+import gc
 import importlib
 import os
 import signal
@@ -33,6 +34,7 @@ from .qos import topic_profile
 
 EXIT_OK, EXIT_CONFIG, EXIT_TIMEOUT, EXIT_ERROR = 0, 2, 3, 1
 WATCH_S = 0.05
+GC_THRESHOLD = 20000          # allocations between young-generation collections (Python's default: 700)
 BACKSTOP_MARGIN_S = 3.0
 
 
@@ -180,6 +182,11 @@ def spin_node(factory) -> int:
             from rclpy.executors import SingleThreadedExecutor
             executor = SingleThreadedExecutor()
         executor.add_node(node)
+        # what start-up built (models, tables, imports) stays: the collector leaves it alone, and runs
+        # less often over the many short-lived tuples of the steps (none of which form cycles)
+        gc.collect()
+        gc.freeze()
+        gc.set_threshold(GC_THRESHOLD, 20, 20)
         prof = None
         if os.environ.get("ROCKET_TWIN_PROFILE_DIR"):
             import cProfile
