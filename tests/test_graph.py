@@ -183,7 +183,9 @@ def assert_mcap_reads(path: Path):
     return msgs
 
 
-@pytest.mark.parametrize("victim", PARTICIPANTS)
+# one of each node shell: dynamics (the lockstep's owner), the participant shell (environment, aero
+# and recovery run the same class as the sensor node) and the recorder
+@pytest.mark.parametrize("victim", ("dynamics", "virtual_sensor", "recorder"))
 def test_killing_a_node_stops_the_run_naming_it(tmp_path, victim):
     domain = 171 + PARTICIPANTS.index(victim)
     cfg = long_config(tmp_path, f"kill_{victim}")
@@ -288,13 +290,13 @@ def test_a_plain_rclpy_subscriber_reads_every_topic_of_a_live_run(tmp_path):
     cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
                          tmp_path / "live.yaml", {"mission.name": "live", "mission.max_time_s": 2.0,
                                                   "mission.real_time_factor": 1.0})
-    env = dict(os.environ, ROS_DOMAIN_ID="181")
+    env = dict(os.environ, ROS_DOMAIN_ID="195")
     out = tmp_path / "listened.json"
     listener = subprocess.Popen([sys.executable, str(Path(__file__).parent / "tools" / "listen_all.py"), str(out)],
                                 env=env, stdout=subprocess.PIPE, text=True)
     try:
         assert listener.stdout.readline().strip() == "listening"
-        res = run_graph(cfg, runs_dir=str(tmp_path / "runs"), domain_id=181, quiet=True)
+        res = run_graph(cfg, runs_dir=str(tmp_path / "runs"), domain_id=195, quiet=True)
         assert res.code == 0, res.message
         listener.wait(timeout=30)
     finally:
