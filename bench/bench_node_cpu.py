@@ -8,23 +8,11 @@ and main thread) by the 4000 extra steps, so start-up cost cancels out.
 """
 from __future__ import annotations
 
-import re
 import sys
 import tempfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-CONFIG = ROOT / "ros2_ws" / "src" / "rocket_bringup" / "config" / "ad_astra_ii.yaml"
-NODES = ("dynamics", "environment", "aero", "recovery", "virtual_sensor", "recorder")
-PAT = re.compile(r"cpu user ([0-9.]+) s sys ([0-9.]+) s \(main thread ([0-9.]+) s\)")
-
-
-def cpu_of(run_dir: Path) -> dict:
-    out = {}
-    for n in NODES:
-        m = PAT.search((run_dir / "logs" / f"{n}.log").read_text(errors="replace"))
-        out[n] = (float(m.group(1)) + float(m.group(2)), float(m.group(3)))
-    return out
+from bench_runtime import CONFIG, NODES, node_cpu
 
 
 def main() -> int:
@@ -39,7 +27,7 @@ def main() -> int:
             res = run_graph(cfg, runs_dir=tmp, domain_id=131)
             if res.code != 0:
                 raise SystemExit(res.message)
-            runs[t_end] = cpu_of(res.run_dir)
+            runs[t_end] = node_cpu(res.run_dir)
     steps = 4000
     total = 0.0
     print(f"{'node':<16}{'process us/step':>18}{'main thread us/step':>22}")

@@ -40,15 +40,15 @@ def lockstep_seconds(log: Path) -> float:
 
 
 NODES = ("dynamics", "environment", "aero", "recovery", "virtual_sensor", "recorder")
-CPU_RE = re.compile(r"cpu user ([0-9.]+) s sys ([0-9.]+) s")
+CPU_RE = re.compile(r"cpu user ([0-9.]+) s sys ([0-9.]+) s \(main thread ([0-9.]+) s\)")
 
 
-def node_cpu_s(run_dir: Path) -> dict:
-    """CPU seconds (user + sys) of each node process, from the line every node logs at exit."""
+def node_cpu(run_dir: Path) -> dict:
+    """(process: user + sys, main thread) CPU seconds of each node, from the line every node logs at exit."""
     out = {}
     for n in NODES:
         m = CPU_RE.search((run_dir / "logs" / f"{n}.log").read_text(errors="replace"))
-        out[n] = float(m.group(1)) + float(m.group(2))
+        out[n] = (float(m.group(1)) + float(m.group(2)), float(m.group(3)))
     return out
 
 
@@ -59,7 +59,7 @@ def _graph_row(res, label: str):
     sim = flight_from_mcap(res.mcap).t[-1]
     ls = lockstep_seconds(res.run_dir / "logs" / "dynamics.log")
     steps = int(round(sim / 0.01)) + 1
-    cpu = node_cpu_s(res.run_dir)
+    cpu = {n: process for n, (process, _) in node_cpu(res.run_dir).items()}
     row = {"sim_s": sim, "wall_total_s": res.wall_s, "wall_lockstep_s": ls, "rtf_lockstep": sim / ls,
            "rtf_total": sim / res.wall_s, "steps": steps, "us_per_step": 1e6 * ls / steps,
            "cpu_us_per_step": {n: 1e6 * c / steps for n, c in cpu.items()},

@@ -19,11 +19,9 @@ import time
 
 from rclpy.node import Node
 from rocket_msgs.msg import RunStatus, StepAck
-from rosgraph_msgs.msg import Clock
 
 from rocket_core.pacing import LATE_TOLERANCE_S, Pacer, Progress, phase_name
 from rocket_core.ros import conversions as cv
-from rocket_core.ros.cdr import codec
 from rocket_core.ros.participant import (EXIT_ERROR, EXIT_OK, EXIT_TIMEOUT, load_node_config, msg_class,
                                          spin_node, steady_timer, wait_matched)
 from rocket_core.ros.qos import topic_profile
@@ -32,7 +30,6 @@ from rocket_core.schedule import (ACK_TOPICS, PARTICIPANTS, TOPICS, inputs_of, n
 
 from .model import build
 
-CLOCK = codec(Clock)
 STARTUP_TIMEOUT_S = 90.0
 CLOSE_TIMEOUT_S = 20.0
 
@@ -74,20 +71,19 @@ class DynamicsNode(Node):
         """Raw CDR in: acks keep their step, loads and environment their model data by step."""
         if key in ACK_TOPICS:
             def cb(data):
-                v = cv.ACK.decode(data)
-                if key == "recorder_ack" and v[-1] == "recorder:closed":
+                step, participant = cv.ack_from_cdr(data)
+                if key == "recorder_ack" and participant == "recorder:closed":
                     self.get_logger().info("recorder closed the MCAP file; dynamics exits")
                     self.exit_code = self.final_code
                     return
-                self.acked[key] = max(self.acked[key], v[cv.STEP])
+                self.acked[key] = max(self.acked[key], step)
                 if self.running:
                     self._try_advance()
             return cb
-        codec, read = cv.READERS[key]
 
         def cb(data):
-            v = codec.decode(data)
-            self.buf[key][v[cv.STEP]] = read(v, self.dt)
+            step, value = cv.read_input(key, data, self.dt)
+            self.buf[key][step] = value
             if self.running:
                 self._try_advance()
         return cb
@@ -115,7 +111,7 @@ class DynamicsNode(Node):
     # ------------------------------------------------------------------ lockstep
     def _publish_step(self):
         vs = self.model.observe(self.s)
-        state, clock = cv.state_to_cdr(vs), CLOCK.encode(cv.stamp_pair(vs.t))
+        state, clock = cv.state_to_cdr(vs), cv.clock_to_cdr(vs.t)
         if self.pacer is not None:
             self._hold(vs.step)
         self.pubs["state"].publish(state)          # state first: it is on the critical path

@@ -87,6 +87,13 @@ def _pad(offset: int, size: int) -> int:
     return -offset % size
 
 
+def _primitives(fmt: str, n: int, offset: int) -> tuple:
+    """(struct format, offset after) of n primitives of format ``fmt`` at ``offset``, padding first."""
+    size = struct.calcsize(fmt)
+    p = _pad(offset, size)
+    return "x" * p + (f"{n}{fmt}" if n > 1 else fmt), offset + p + size * n
+
+
 class Codec:
     """Encoder and decoder of one message type (see the module docstring for the flat values)."""
 
@@ -94,21 +101,22 @@ class Codec:
         self.cls = cls
         self.leaves = tuple(_leaves(cls))
         self.names = []           # the flat value names, e.g. 'header.stamp.sec', 'position_ecef_m[2]'
-        self.field = {}           # top-level field -> index or slice of the flat values
-        starts = {}
+        self.field = {}           # top-level field -> index (a field of one value) or slice of the flat values
+        var = []                  # positions (in the flat values) and kinds of the variable-length leaves
         for path, kind, fmt, n in self.leaves:
             top = path.split(".")[0].split("[")[0]
-            starts.setdefault(top, len(self.names))
+            i = len(self.names)
             if kind == BASIC_LEAF and n > 1:
-                self.names += [f"{path}[{i}]" for i in range(n)]
+                self.names += [f"{path}[{k}]" for k in range(n)]
             else:
                 self.names.append(path)
-        for top, i in starts.items():
-            j = max(k for k, name in enumerate(self.names) if name.split(".")[0].split("[")[0] == top) + 1
-            self.field[top] = i if j == i + 1 and "." not in self.names[i] and "[" not in self.names[i] else slice(i, j)
+                if kind != BASIC_LEAF:
+                    var.append((i, kind))
+            start = self.field.get(top, i)
+            start = start.start if isinstance(start, slice) else start
+            self.field[top] = i if path == top and len(self.names) == i + 1 else slice(start, len(self.names))
         self.size = len(self.names)
-        # positions (in the flat values) and kinds of the variable-length leaves
-        self._var = tuple((self.names.index(path), kind) for path, kind, _, _ in self.leaves if kind != BASIC_LEAF)
+        self._var = tuple(var)
         self._enc = {}
         # decoding: runs of fixed leaves between variable ones; a run's padding depends on where it
         # starts modulo 8, so each run keeps one Struct per start offset (built when first needed)
@@ -134,23 +142,18 @@ class Codec:
         fmt, off, li = [], 0, iter(lengths)
         for _, kind, f, n in self.leaves:
             if kind == BASIC_LEAF:
-                size = struct.calcsize(f)
-                p = _pad(off, size)
-                fmt.append("x" * p + (f"{n}{f}" if n > 1 else f))
-                off += p + size * n
+                piece, off = _primitives(f, n, off)
+                fmt.append(piece)
             else:
-                p = _pad(off, 4)
-                fmt.append("x" * p + "I")
-                off += p + 4
+                piece, off = _primitives("I", 1, off)
+                fmt.append(piece)
                 m = next(li)
                 if kind == STRING_LEAF:
                     fmt.append(f"{m + 1}s")     # NUL-terminated: 's' pads the bytes with zeros
                     off += m + 1
                 elif m:                       # no padding when empty (as Fast CDR writes it)
-                    size = struct.calcsize(f)
-                    p = _pad(off, size)
-                    fmt.append("x" * p + f"{m}{f}")
-                    off += p + size * m
+                    piece, off = _primitives(f, m, off)
+                    fmt.append(piece)
         st = struct.Struct(_HEADER_FMT + "".join(fmt))
         self._enc[lengths] = st
         return st
@@ -179,10 +182,8 @@ class Codec:
     def _run_struct(run, structs, start: int) -> struct.Struct:
         fmt, off = [], start
         for f, n in run:
-            size = struct.calcsize(f)
-            p = _pad(off, size)
-            fmt.append("x" * p + (f"{n}{f}" if n > 1 else f))
-            off += p + size * n
+            piece, off = _primitives(f, n, off)
+            fmt.append(piece)
         st = structs[start] = struct.Struct("<" + "".join(fmt))
         return st
 

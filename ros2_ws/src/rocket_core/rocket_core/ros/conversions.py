@@ -8,6 +8,7 @@ dynamics model computes them, rather than from the (nanosecond) stamp.
 from __future__ import annotations
 
 from builtin_interfaces.msg import Time
+from rosgraph_msgs.msg import Clock
 from rocket_msgs.msg import AeroelasticState, AeroLoads, Environment, FlightEvent, RecoveryLoads, RocketState, StepAck
 
 from rocket_core.loadmodel import AeroCoefficients, ParachuteLoad
@@ -19,6 +20,8 @@ STATE, ENVIRONMENT, AERO, ELASTIC, RECOVERY, EVENT, ACK = (
     codec(c) for c in (RocketState, Environment, AeroLoads, AeroelasticState, RecoveryLoads, FlightEvent, StepAck))
 STEP = STATE.field["step"]           # the step's index in every per-step rocket_msgs type (after the header)
 assert all(c.field["step"] == STEP for c in (ENVIRONMENT, AERO, ELASTIC, RECOVERY, EVENT, ACK))
+CLOCK = codec(Clock)
+_ACK_PARTICIPANT = ACK.field["participant"]
 
 
 def stamp_pair(t: float) -> tuple:
@@ -115,6 +118,7 @@ def recovery_to_cdr(r: RecoveryOutput) -> bytes:
                             r.drogue_fill, r.main_fill))
 
 
+_RECOVERY_FORCE = RECOVERY.field["force_body_frd_n"]
 _RECOVERY = _fields(RECOVERY, ("drag_area_m2", "drag_area_rate_m2ps", "drag_area_max_m2"))
 _RECOVERY_REST = _fields(RECOVERY, ("drogue_deployed", "main_deployed", "drogue_fill_fraction", "main_fill_fraction"))
 
@@ -122,7 +126,7 @@ _RECOVERY_REST = _fields(RECOVERY, ("drogue_deployed", "main_deployed", "drogue_
 def recovery_from_values(v: tuple, dt: float) -> RecoveryOutput:
     k = v[STEP]
     t = k * dt
-    return RecoveryOutput(t, k, v[RECOVERY.field["force_body_frd_n"]], ParachuteLoad(t, *_read(v, _RECOVERY)),
+    return RecoveryOutput(t, k, v[_RECOVERY_FORCE], ParachuteLoad(t, *_read(v, _RECOVERY)),
                           *_read(v, _RECOVERY_REST))
 
 
@@ -135,6 +139,23 @@ def ack_to_cdr(step: int, t: float, participant: str) -> bytes:
     return ACK.encode((*stamp_pair(t), "", step, participant))
 
 
+def clock_to_cdr(t: float) -> bytes:
+    return CLOCK.encode(stamp_pair(t))
+
+
+def ack_from_cdr(data) -> tuple:
+    """(step, participant) of a serialised StepAck."""
+    v = ACK.decode(data)
+    return v[STEP], v[_ACK_PARTICIPANT]
+
+
 # the per-step inputs a node reads: topic key -> (codec, flat values -> model data)
 READERS = {"state": (STATE, state_from_values), "environment": (ENVIRONMENT, env_from_values),
            "aero_loads": (AERO, aero_from_values), "recovery_loads": (RECOVERY, recovery_from_values)}
+
+
+def read_input(key: str, data, dt: float) -> tuple:
+    """(step, model data) of a serialised per-step input (a key of READERS)."""
+    codec, read = READERS[key]
+    v = codec.decode(data)
+    return v[STEP], read(v, dt)

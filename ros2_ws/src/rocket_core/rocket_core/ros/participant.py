@@ -107,15 +107,12 @@ class Participant(Node):
 
     # ------------------------------------------------------------------ protocol
     def _make_cb(self, key):
-        codec, read = cv.READERS[key]
-
         def cb(data):
             self.last_input = time.monotonic()
             self.started = True
-            values = codec.decode(data)
-            step = values[cv.STEP]
+            step, value = cv.read_input(key, data, self.dt)
             entry = self.buf.setdefault(step, {})
-            entry[key] = read(values, self.dt)
+            entry[key] = value
             if len(entry) == len(self.inputs):
                 del self.buf[step]
                 try:
