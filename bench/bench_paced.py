@@ -1,15 +1,18 @@
 """Paced mode benchmark: the /clock cadence at R = 1 and the wall time at R = 2, through the node graph.
 
-    make bench-paced      (or: python bench/bench_paced.py [--seconds 60])
+    make bench-paced      (or: python bench/bench_paced.py [--seconds 60] [--rt-priority 50])
 
 A flight segment of --seconds (default 60 s: rail, boost, coast, apogee and the drogue) flies
-through the full graph (six nodes, every sensor, the recorder) three times: as fast as
-possible, paced at R = 1 and at R = 2. At R = 1 a separate subscriber process (plain rclpy,
-the /clock QoS of the schedule) stamps every /clock message on arrival with the monotonic
-clock; the intervals between consecutive ones give the cadence (median, 99th percentile,
-max). The late steps are the dynamics node's own count (in /lockstep/status, read back from
-the MCAP); the wall time of a run is the dynamics node's, from step 0 to the last step (its
-last progress line). Results: bench/results/paced.json.
+through the full graph (six nodes, every sensor, the recorder): as fast as possible, then paced
+at R = 1 and at R = 2, each paced run once with every node in the kernel's fair class (the
+default) and once with the lockstep's critical path under SCHED_FIFO (``--real-time-priority``,
+when this user may take it). At R = 1 two separate subscriber processes (plain rclpy, the /clock
+QoS of the schedule) stamp every /clock message on arrival with the monotonic clock: one in the
+fair class, as an ordinary process, and one under SCHED_FIFO above the graph (``chrt -f``), as a
+stack in the loop on a real-time machine runs; the intervals between consecutive messages give
+the cadence (median, 99th percentile, max). The late steps are the dynamics node's own count
+(in /lockstep/status, read back from the MCAP); the wall time of a run is the dynamics node's,
+from step 0 to the last step (its last progress line). Results: bench/results/paced.json.
 """
 from __future__ import annotations
 
@@ -52,6 +55,25 @@ def last_progress(run_dir: Path) -> dict:
     return parse_progress((run_dir / "logs" / "dynamics.log").read_text(errors="replace"))
 
 
+def cadence(path: Path) -> dict:
+    got = [g for g in json.loads(path.read_text()) if g[1] > 0.0]   # from step 1: step 0 waits for the start-up
+    dts = [(b[0] - a[0]) * 1e3 for a, b in zip(got, got[1:])]
+    q = statistics.quantiles(dts, n=100)
+    return {"messages": len(got), "median": statistics.median(dts), "p1": q[0], "p99": q[98], "max": max(dts),
+            "min": min(dts)}
+
+
+def rt_allowed(priority: int) -> bool:
+    from rocket_bringup.launcher import check_rt_priority
+    from rocket_core.config_base import ConfigError
+    try:
+        check_rt_priority(priority)
+        return True
+    except ConfigError as exc:
+        print(f"SCHED_FIFO runs left out: {exc}", file=sys.stderr)
+        return False
+
+
 def fly(cfg_path: Path, runs: Path, name: str, domain: int) -> dict:
     from rocket_bringup.flight_from_mcap import flight_from_mcap
     from rocket_bringup.launcher import run_graph
@@ -68,35 +90,42 @@ def fly(cfg_path: Path, runs: Path, name: str, domain: int) -> dict:
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--seconds", type=float, default=60.0)
+    ap.add_argument("--rt-priority", type=int, default=50, help="the graph's SCHED_FIFO priority (listener: +10)")
     ap.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "paced.json")
     args = ap.parse_args()
     from rocket_core.config_tools import derived_config
     tmp = Path(tempfile.mkdtemp())
+    rt = rt_allowed(args.rt_priority + 10)
     out = {"machine": {"cpus": os.cpu_count(), "date": time.strftime("%Y-%m-%d")},
-           "command": "python bench/bench_paced.py " + " ".join(sys.argv[1:]), "segment_s": args.seconds}
-    cfgs = {}
-    for key, r in (("fast", None), ("r1", 1.0), ("r2", 2.0)):
+           "command": "python bench/bench_paced.py " + " ".join(sys.argv[1:]), "segment_s": args.seconds,
+           "rt_priority": args.rt_priority if rt else None}
+    runs = [("fast", None, 0), ("r1", 1.0, 0), ("r2", 2.0, 0)]
+    if rt:
+        runs += [("r1_fifo", 1.0, args.rt_priority), ("r2_fifo", 2.0, args.rt_priority)]
+    for domain, (key, r, prio) in enumerate(runs, start=171):
         over = {"mission.max_time_s": args.seconds, "mission.name": f"paced_{key}"}
         if r is not None:
-            over["mission.real_time_factor"] = r
-        cfgs[key] = derived_config(CONFIG, tmp / f"{key}.yaml", over)
-    out["fast"] = fly(cfgs["fast"], tmp / "runs", "fast", 171)
-    # R = 1 with the separate listener on the same domain
-    arrivals = tmp / "arrivals.json"
-    env = dict(os.environ, ROS_DOMAIN_ID="172", ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    lis = subprocess.Popen([sys.executable, "-c", LISTENER, str(arrivals)], env=env, stdout=subprocess.PIPE, text=True)
-    lis.stdout.readline()
-    out["r1"] = fly(cfgs["r1"], tmp / "runs", "r1", 172)
-    lis.send_signal(signal.SIGTERM)
-    lis.wait(timeout=30)
-    got = json.loads(arrivals.read_text())
-    got = [g for g in got if g[1] > 0.0]                      # from step 1: step 0 waits for the start-up
-    dts = [(b[0] - a[0]) * 1e3 for a, b in zip(got, got[1:])]
-    q = statistics.quantiles(dts, n=100)
-    out["r1"]["clock_interval_ms"] = {"messages": len(got), "median": statistics.median(dts), "p1": q[0],
-                                      "p99": q[98], "max": max(dts), "min": min(dts)}
-    out["r2"] = fly(cfgs["r2"], tmp / "runs", "r2", 173)
-    out["r2"]["wall_over_half_sim"] = out["r2"]["lockstep_wall_s"] / (out["r2"]["sim_s"] / 2.0)
+            over.update({"mission.real_time_factor": r, "mission.real_time_priority": prio})
+        cfg = derived_config(CONFIG, tmp / f"{key}.yaml", over)
+        listeners = {}
+        if r == 1.0:       # two separate subscribers on the run's domain: fair class, and SCHED_FIFO when allowed
+            env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+            kinds = {"fair": []} | ({"fifo": ["chrt", "-f", str(args.rt_priority + 10)]} if rt else {})
+            for kind, prefix in kinds.items():
+                path = tmp / f"{key}_{kind}.json"
+                lis = subprocess.Popen(prefix + [sys.executable, "-c", LISTENER, str(path)], env=env,
+                                       stdout=subprocess.PIPE, text=True)
+                lis.stdout.readline()
+                listeners[kind] = (lis, path)
+        os.sync()          # the previous run's recording is on disk: its write-back does not stall this run's start
+        out[key] = fly(cfg, tmp / "runs", key, domain)
+        for kind, (lis, path) in listeners.items():
+            lis.send_signal(signal.SIGTERM)
+            lis.wait(timeout=30)
+            out[key][f"clock_interval_ms_{kind}_listener"] = cadence(path)
+        if r == 2.0:
+            out[key]["wall_over_half_sim"] = out[key]["lockstep_wall_s"] / (out[key]["sim_s"] / 2.0)
+        print(key, json.dumps(out[key]), flush=True)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(out, indent=2))
     print(json.dumps(out, indent=2))

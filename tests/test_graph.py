@@ -163,6 +163,24 @@ def node_processes(cfg: Path):
             yield int(d.name), argv
 
 
+def nodes_of_launcher(launcher_pid: int) -> dict:
+    """participant -> pid of the nodes a launcher process started (they carry its pid in their environment)."""
+    from rocket_core.schedule import EXECUTABLES
+    tag = f"ROCKET_TWIN_LAUNCHER_PID={launcher_pid}".encode()
+    out = {}
+    for d in Path("/proc").iterdir():
+        try:
+            if not d.name.isdigit() or tag not in (d / "environ").read_bytes().split(b"\0"):
+                continue
+            argv = (d / "cmdline").read_bytes().split(b"\0")
+        except OSError:
+            continue
+        for name, (_, exe) in EXECUTABLES.items():
+            if any(a.decode(errors="replace").endswith("/" + exe) for a in argv):
+                out[name] = int(d.name)
+    return out
+
+
 def node_pid(name: str, cfg: Path) -> int:
     pkg, exe = __import__("rocket_core.schedule", fromlist=["EXECUTABLES"]).EXECUTABLES[name]
     for pid, argv in node_processes(cfg):
@@ -261,20 +279,47 @@ def test_paced_run_holds_the_wall_clock_and_reports_lateness(tmp_path):
     time from step 0 (its last progress line) is 0.5 within 3 %, where as fast as possible runs at 1 to 3
     times real time on these machines (0.5, not 1, so that a slow machine cannot fail it: pacing can only
     slow a run down); the summary names the factor and the late steps; a piped stdout gets plain
-    progress lines."""
+    progress lines. Where this user may take SCHED_FIFO, with --real-time-priority: the critical path
+    (dynamics, environment, aero, recovery) runs under it, the sensor node and the recorder in the fair
+    class at nice 5, and no step is late (the critical path's cycle is a few ms of a 20 ms step)."""
+    from rocket_bringup.launcher import OFF_PATH_NICE, check_rt_priority
+    from rocket_core.config_base import ConfigError
     from rocket_core.pacing import parse_progress
+    from rocket_core.schedule import EXECUTABLES, critical_path
+    try:
+        check_rt_priority(10)
+        fifo = ["--real-time-priority", "10"]
+    except ConfigError:
+        fifo = []
     cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
                          tmp_path / "paced.yaml", {"mission.name": "paced", "mission.max_time_s": 3.0}).resolve()
-    p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "run", "--config", str(cfg), "--runs-dir",
-                        str(tmp_path / "runs"), "--domain-id", "187", "--real-time-factor", "0.5"],
-                       capture_output=True, text=True, timeout=120)
-    assert p.returncode == 0, p.stderr
+    p = subprocess.Popen([sys.executable, "-m", "rocket_bringup.cli", "run", "--config", str(cfg), "--runs-dir",
+                          str(tmp_path / "runs"), "--domain-id", "187", "--real-time-factor", "0.5"] + fifo,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    policies = {}
+    t_end = time.monotonic() + 60
+    while len(policies) < len(EXECUTABLES) and time.monotonic() < t_end and p.poll() is None:
+        for name, pid in nodes_of_launcher(p.pid).items():
+            try:
+                policies[name] = (os.sched_getscheduler(pid), os.getpriority(os.PRIO_PROCESS, pid))
+            except OSError:
+                pass
+        time.sleep(0.1)
+    out, err = p.communicate(timeout=120)
+    assert p.returncode == 0, err
+    assert set(policies) == set(EXECUTABLES)
+    for name, (policy, nice) in policies.items():
+        on_path = name in critical_path()
+        assert policy == (os.SCHED_FIFO if fifo and on_path else os.SCHED_OTHER), name
+        assert nice == (0 if on_path else OFF_PATH_NICE), name
     last = parse_progress((tmp_path / "runs" / "paced" / "logs" / "dynamics.log").read_text(errors="replace"))
     assert last["t_s"] == pytest.approx(3.0) and last["rtf"] == pytest.approx(0.5, rel=0.03)
-    assert "Paced at (x real time)" in p.stdout and "Steps late" in p.stdout
-    assert "progress: t =" in p.stdout and "\r" not in p.stdout and "\x1b" not in p.stdout
+    assert "Paced at (x real time)" in out and "Steps late" in out
+    assert "progress: t =" in out and "\r" not in out and "\x1b" not in out
     flight = flight_from_mcap(tmp_path / "runs" / "paced" / "paced.mcap")
     assert flight.real_time_factor == 0.5 and flight.late_steps >= 0
+    if fifo:
+        assert flight.late_steps == 0
 
 
 LATCHED = {t.name for t in TOPICS.values() if t.qos == "latched"}

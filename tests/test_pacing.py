@@ -42,6 +42,76 @@ def test_a_late_step_is_counted_and_the_schedule_catches_up():
         Pacer(0.0, 0.01)
 
 
+def _in_fifo_thread(fn):
+    """fn() on a thread of its own under SCHED_FIFO (priority 1); None when this user may not take it."""
+    import os
+    import threading
+    out = []
+
+    def body():
+        try:
+            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(1))
+        except PermissionError:
+            return
+        out.append(fn())
+    t = threading.Thread(target=body)
+    t.start()
+    t.join()
+    return out[0] if out else None
+
+
+def test_the_pacer_spins_less_under_sched_fifo():
+    """The sleep's overshoot sets how long the pacer spins before a deadline: 1.5 ms in the fair class, 0.2 ms
+    under SCHED_FIFO, where the kernel wakes a sleeper within 0.1 ms and a long spin would starve the nodes
+    of the fair class; either way each step goes out at, not before, its deadline."""
+    from rocket_core.pacing import SPIN_FIFO_S, SPIN_S
+    assert Pacer(1.0, 0.01).spin_s == SPIN_S
+
+    def paced():
+        p = Pacer(2.0, 0.01)
+        p.wait(0)
+        early = []
+        for k in range(1, 21):
+            p.wait(k)
+            early.append(time.perf_counter() - p.deadline(k))
+        return p.spin_s, min(early)
+    got = _in_fifo_thread(paced)
+    if got is None:
+        pytest.skip("SCHED_FIFO not permitted for this user")
+    assert got[0] == SPIN_FIFO_S and got[1] >= 0.0
+
+
+def test_a_real_time_priority_is_refused_without_pacing_or_privilege():
+    """mission.real_time_priority applies to paced runs only, and is refused before anything starts when the
+    kernel will not grant SCHED_FIFO (here: as the unprivileged user 'nobody'), naming what it needs."""
+    import os
+    import subprocess
+    import sys
+    import tempfile
+    from pathlib import Path
+    from rocket_core.config import ConfigError, load_config
+    from rocket_core.config_tools import derived_config
+    base = Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml"
+    with tempfile.TemporaryDirectory() as d:
+        bad = derived_config(base, Path(d) / "c.yaml", {"mission.real_time_priority": 50})
+        with pytest.raises(ConfigError, match="real_time_priority 50 applies to paced runs only"):
+            load_config(bad)
+        ok = derived_config(base, Path(d) / "ok.yaml", {"mission.real_time_priority": 50,
+                                                        "mission.real_time_factor": 1.0})
+        assert load_config(ok).mission.real_time_priority == 50
+    p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "run", "--real-time-factor", "1",
+                        "--real-time-priority", "100"], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 2 and "100: accepted a SCHED_FIFO priority, an integer 1-99" in p.stderr
+    if os.geteuid() != 0:
+        pytest.skip("needs root to try the check as an unprivileged user")
+    code = ("import os\nfrom rocket_bringup.launcher import check_rt_priority\n"
+            "from rocket_core.config import ConfigError\nos.setgroups([])\nos.setgid(65534)\nos.setuid(65534)\n"
+            "try:\n    check_rt_priority(50)\nexcept ConfigError as e:\n    print(e)\n")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    assert "refused SCHED_FIFO at priority 50" in p.stdout and "CAP_SYS_NICE" in p.stdout
+
+
 def test_lateness_under_the_tolerance_is_not_late():
     clock = iter([0.0, 0.01 + 0.5 * LATE_TOLERANCE_S]).__next__
     p = Pacer(1.0, 0.01, clock=clock)

@@ -2,6 +2,7 @@
 
   rocket-twin run      [--config FILE] [--name NAME] [--runs-dir DIR]   fly through the node graph, record MCAP
                        [--real-time-factor R]                            paced: R x real time (1 = wall clock)
+                       [--real-time-priority P]                          paced: critical path under SCHED_FIFO at P
   rocket-twin fly      [--config FILE] [--mode lockstep|monolithic] [--no-sensors]  fly in one process (no DDS)
   rocket-twin validate [--config FILE]                                   check a mission file
   rocket-twin summary  FILE.mcap                                         summary of a recorded run
@@ -106,6 +107,7 @@ def _number(kind, ok, accepted):
 _positive_int = _number(int, lambda v: v >= 1, "an integer >= 1")
 _non_negative_int = _number(int, lambda v: v >= 0, "an integer >= 0 (--workers 0: in this process, no Dask)")
 _positive_float = _number(float, lambda v: 0.0 < v <= 1000.0, "a number in (0, 1000], e.g. 1 for the wall clock")
+_rt_priority = _number(int, lambda v: 1 <= v <= 99, "a SCHED_FIFO priority, an integer 1-99")
 _fraction = _number(float, lambda v: 0.0 < v < 1.0, "a number in (0, 1), e.g. 0.001")
 
 
@@ -145,6 +147,9 @@ def main(argv=None) -> int:
             p.add_argument("--real-time-factor", type=_positive_float, default=None, metavar="R",
                            help="paced mode: /clock and the sensor topics at R times real time (1 = the wall "
                                 "clock); default: as fast as possible")
+            p.add_argument("--real-time-priority", type=_rt_priority, default=None, metavar="P",
+                           help="with --real-time-factor: run dynamics, environment, aero and recovery under "
+                                "SCHED_FIFO at priority P (1-99; needs root, CAP_SYS_NICE or ulimit -r)")
         if name == "fly":
             p.add_argument("--mode", choices=("lockstep", "monolithic"), default="lockstep")
             p.add_argument("--no-sensors", action="store_true",
@@ -194,6 +199,8 @@ def main(argv=None) -> int:
     cfg_path = getattr(args, "config", None) or default_config()
     if getattr(args, "real_time_factor", None) is not None:
         args.set = list(args.set) + [f"mission.real_time_factor={args.real_time_factor}"]
+    if getattr(args, "real_time_priority", None) is not None:
+        args.set = list(args.set) + [f"mission.real_time_priority={args.real_time_priority}"]
     if getattr(args, "set", None):
         cfg_path = _derived(cfg_path, args.set)
         if cfg_path is None:

@@ -9,6 +9,12 @@ if the recorder itself was killed, and writes the run summary. The nodes end by 
 when the launcher is gone, whatever killed it (they watch their parent). While the flight runs it
 shows the dynamics node's progress (sim time, real-time factor, phase): one line rewritten
 in place on a terminal, plain lines every ``PLAIN_EVERY_S`` otherwise.
+
+CPU scheduling: the nodes off the lockstep's critical path (``schedule.critical_path``: the
+sensor node and the recorder, which acknowledge every ACK_EVERY-th step) run at nice
+``OFF_PATH_NICE``; a paced run with ``mission.real_time_priority`` P > 0 starts the critical path
+under SCHED_FIFO at P, so that on a loaded machine the fair scheduler's wake-up delays (up to
+a few ms on these 2-core machines) do not make steps late.
 """
 from __future__ import annotations
 
@@ -22,7 +28,7 @@ from pathlib import Path
 
 from rocket_core.config import ConfigError, load_config
 from rocket_core.pacing import parse_progress
-from rocket_core.schedule import EXECUTABLES, PARTICIPANTS, TOPICS
+from rocket_core.schedule import EXECUTABLES, PARTICIPANTS, TOPICS, critical_path
 
 from . import mcap_io
 
@@ -34,8 +40,8 @@ STOP_SIGNALS = {signal.SIGINT: (128 + signal.SIGINT, "interrupted (SIGINT)"),
 STOP_GRACE_S = 5.0
 # Nodes off the lockstep critical path (dynamics -> environment -> aero/recovery -> dynamics)
 # run at a lower CPU priority so that, on a 2-core machine, the critical chain is served
-# first; the one-step acknowledgement window bounds how far they can fall behind.
-NICE = {"recorder": 5, "virtual_sensor": 5}
+# first; the acknowledgement window bounds how far they can fall behind.
+OFF_PATH_NICE = 5
 PLAIN_EVERY_S = 10.0
 
 
@@ -113,8 +119,9 @@ class GraphResult:
 class Graph:
     """A running node graph."""
 
-    def __init__(self, config_path: Path, run_dir: Path, domain_id: int, node_command=None):
+    def __init__(self, config_path: Path, run_dir: Path, domain_id: int, node_command=None, rt_priority: int = 0):
         self.config_path = Path(config_path).resolve()
+        self.rt_priority = rt_priority
         # participant -> the command that starts it (the installed executable; bench/floor_nodes.py
         # for the transport-floor benchmark)
         self.node_command = node_command or (lambda name: [str(find_executable(*EXECUTABLES[name]))])
@@ -136,10 +143,18 @@ class Graph:
                 cmd += ["-p", f"run_dir:={self.run_dir.resolve()}"]
             log = open(self.log_dir / f"{name}.log", "wb")
             self.logs[name] = log
-            nice = NICE.get(name, 0)
             self.procs[name] = subprocess.Popen(cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT,
                                                 stdin=subprocess.DEVNULL, start_new_session=True,
-                                                preexec_fn=(lambda n=nice: os.nice(n)) if nice else None)
+                                                preexec_fn=self._scheduling(name))
+
+    def _scheduling(self, name):
+        """What the child sets before exec (inherited by all its threads): SCHED_FIFO on the critical path
+        when asked for, nice OFF_PATH_NICE off it."""
+        if name not in critical_path():
+            return lambda: os.nice(OFF_PATH_NICE)
+        if self.rt_priority:
+            return lambda p=self.rt_priority: os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(p))
+        return None
 
     def signal_all(self, sig, names=None):
         for name, p in self.procs.items():
@@ -191,10 +206,34 @@ def describe_exit(rc: int) -> str:
     return f"exited with code {rc}"
 
 
+def check_rt_priority(priority: int):
+    """Refuse a real-time priority the kernel will not grant, before any node starts (tried on a thread of
+    this process, then put back)."""
+    err = []
+
+    def probe():
+        try:
+            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
+            os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
+        except (PermissionError, OSError) as exc:
+            err.append(exc)
+    import threading
+    t = threading.Thread(target=probe)
+    t.start()
+    t.join()
+    if err:
+        raise ConfigError(f"mission.real_time_priority {priority}: the kernel refused SCHED_FIFO at priority "
+                          f"{priority} ({err[0].strerror}); it needs root, CAP_SYS_NICE or an rtprio limit "
+                          f"of at least {priority} (ulimit -r, /etc/security/limits.conf); accepted: 0 (the "
+                          f"fair scheduler) or a priority this user may take")
+
+
 def preflight(cfg):
     """Build what the nodes will build from their data files (aero database and overrides,
     motor, sounding, MIL-HDBK-310 tables), so a bad file is refused before any node starts.
-    Returns the models, for callers that fly in process."""
+    Returns the models, for callers that fly in process. A paced run's real-time priority is checked."""
+    if cfg.mission.real_time_priority:
+        check_rt_priority(cfg.mission.real_time_priority)
     from rocket_aero.database import AeroDatabaseError
     from rocket_bringup.inprocess import Models
     from rocket_core.sounding import SoundingError
@@ -227,7 +266,7 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
         if stale.exists():
             stale.unlink()
     domain = domain_id if domain_id is not None else 10 + os.getpid() % 200
-    graph = Graph(config_path, run_dir, domain, node_command)
+    graph = Graph(config_path, run_dir, domain, node_command, cfg.mission.real_time_priority)
     graph.env.update(env or {})
     view = None if quiet else ProgressView(graph.log_dir / "dynamics.log")
     interrupted = {"flag": None}

@@ -33,6 +33,19 @@ class MissionCfg(_Strict):
         description="paced mode: the graph holds each step until its wall-clock deadline, so /clock and the "
                     "sensor topics arrive at this multiple of real time (1 = the wall clock); none: as fast as "
                     "possible (lockstep)")
+    real_time_priority: int = Field(
+        default=0, ge=0, le=99,
+        description="paced mode only: the lockstep's critical path (dynamics, environment, aero, recovery) runs "
+                    "under the kernel's SCHED_FIFO policy at this priority (1-99; needs root, CAP_SYS_NICE or an "
+                    "rtprio limit), the sensor node and the recorder stay in the fair class; 0: every node in "
+                    "the fair class")
+
+    @model_validator(mode="after")
+    def _priority_needs_pacing(self):
+        if self.real_time_priority and self.real_time_factor is None:
+            raise ValueError(f"real_time_priority {self.real_time_priority} applies to paced runs only: set "
+                             f"real_time_factor too (e.g. 1.0), or real_time_priority 0")
+        return self
 
 
 class LaunchCfg(_Strict):

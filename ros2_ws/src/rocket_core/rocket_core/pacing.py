@@ -4,8 +4,10 @@
 graph paced at R = 1 publishes ``/clock`` on the wall clock. Deadlines are absolute (from the
 first step): a late step is published at once and counted, and the schedule catches up;
 nothing slips silently. A step is late when it goes out more than ``LATE_TOLERANCE_S`` after
-its deadline. The wait sleeps to within ``SPIN_S`` of the deadline, then spins: the kernel's
-sleep overshoots by tens to hundreds of microseconds.
+its deadline. The wait sleeps to within ``spin_s`` of the deadline, then spins: in the kernel's fair
+class a sleep overshoots by 0.1 ms typically and by up to a few ms on a loaded 2-core machine
+(``SPIN_S``); under SCHED_FIFO by under 0.1 ms (``SPIN_FIFO_S``), and a longer spin there would take
+from the nodes in the fair class the CPU they need to keep up.
 
 ``Progress`` turns the dynamics' step into one line (sim time, real-time factor, phase) at
 most once per wall-clock second; ``parse_progress`` reads it back from the node's log.
@@ -13,6 +15,7 @@ most once per wall-clock second; ``parse_progress`` reads it back from the node'
 from __future__ import annotations
 
 import math
+import os
 import re
 import time
 
@@ -20,15 +23,20 @@ from .types import PHASE_FLIGHT, PHASE_LANDED, PHASE_PAD, PHASE_RAIL
 
 LATE_TOLERANCE_S = 0.001        # a tenth of the default 10 ms step
 SPIN_S = 0.0015
+SPIN_FIFO_S = 0.0002
 
 
 class Pacer:
     """Wall-clock deadlines of the steps at ``real_time_factor`` times real time."""
 
-    def __init__(self, real_time_factor: float, dt: float, clock=time.perf_counter, sleep=time.sleep):
+    def __init__(self, real_time_factor: float, dt: float, clock=time.perf_counter, sleep=time.sleep,
+                 spin_s: float | None = None):
         if not real_time_factor > 0.0:
             raise ValueError(f"real_time_factor {real_time_factor!r}: accepted a number > 0")
         self.r, self.dt, self.clock, self.sleep = float(real_time_factor), float(dt), clock, sleep
+        if spin_s is None:
+            spin_s = SPIN_FIFO_S if os.sched_getscheduler(0) == os.SCHED_FIFO else SPIN_S
+        self.spin_s = spin_s
         self.t0 = None
         self.steps = 0
         self.late_steps = 0
@@ -47,8 +55,8 @@ class Pacer:
         self.steps += 1
         due = self.deadline(step)
         if now < due:
-            if due - now > SPIN_S:
-                self.sleep(due - now - SPIN_S)
+            if due - now > self.spin_s:
+                self.sleep(due - now - self.spin_s)
             while self.clock() < due:
                 pass
             return 0.0

@@ -174,6 +174,15 @@ def needed_steps(k: int, final: bool = False) -> dict:
     return {"environment": k, "aero_loads": k, "recovery_loads": k, "sensor_ack": ack, "recorder_ack": ack}
 
 
+def critical_path() -> tuple:
+    """The participants dynamics waits for at every step, and dynamics: the lockstep's critical path.
+
+    The others (the sensor node, the recorder) acknowledge every ACK_EVERY-th step and may lag.
+    """
+    every_step = [key for key, need in needed_steps(ACK_EVERY).items() if key not in ACK_TOPICS]
+    return tuple(dict.fromkeys(("dynamics",) + tuple(producer_of(key) for key in every_step)))
+
+
 def acknowledges(step: int) -> bool:
     """True when the sensor and the recorder acknowledge this step."""
     return step % ACK_EVERY == 0

@@ -47,6 +47,7 @@ class DynamicsNode(Node):
         self.progress = Progress()
         self.chutes = (False, False)
         self.t_late_log = -1e9
+        self.completed_by = None
         outs = {k: msg_class(TOPICS[k].type) for k in outputs_of("dynamics") + ("status",)}
         self.pubs = {k: self.create_publisher(c, TOPICS[k].name, topic_profile(k)) for k, c in outs.items()}
         self.expected = {k: set(subscribers_of(k)) for k in outs}
@@ -78,14 +79,14 @@ class DynamicsNode(Node):
                     return
                 self.acked[key] = max(self.acked[key], step)
                 if self.running:
-                    self._try_advance()
+                    self._try_advance(key)
             return cb
 
         def cb(data):
             step, value = cv.read_input(key, data, self.dt)
             self.buf[key][step] = value
             if self.running:
-                self._try_advance()
+                self._try_advance(key)
         return cb
 
     def _on_ready(self, msg):
@@ -133,11 +134,13 @@ class DynamicsNode(Node):
         now = time.monotonic()
         if late > LATE_TOLERANCE_S and now - self.t_late_log > 5.0:
             self.t_late_log = now
+            key = self.completed_by
+            last = f"; the last input in was {TOPICS[key].name} from '{producer_of(key)}'" if key else ""
             self.get_logger().warning(f"paced at {self.pacer.r:g}x real time: step {step} published "
                                       f"{late * 1e3:.1f} ms after its deadline ({self.pacer.late_steps} late "
-                                      f"steps so far)")
+                                      f"steps so far){last}")
 
-    def _try_advance(self):
+    def _try_advance(self, key=None):
         k = self.s.step
         if self.final_step is not None:
             if self.closing_since is None and self._have(k, final=True):
@@ -145,6 +148,7 @@ class DynamicsNode(Node):
             return
         if not self._have(k):
             return
+        self.completed_by = key          # the input that completed the step: named when the step is late
         if self.model.finished(self.s):
             self.final_step = k
             self._try_advance()
