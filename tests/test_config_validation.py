@@ -108,3 +108,14 @@ def test_bad_structure_section_is_refused(default_config_path, structure, expect
     d = base(default_config_path)
     d["structure"].update(structure)
     assert expect in refuse(d, default_config_path)
+
+
+def test_the_run_domain_comes_from_the_option_then_ros_domain_id_and_bad_values_are_refused():
+    from rocket_bringup.launcher import resolve_domain
+    assert resolve_domain(7, {"ROS_DOMAIN_ID": "42"}) == (7, "from --domain-id")
+    assert resolve_domain(None, {"ROS_DOMAIN_ID": " 42 "}) == (42, "from ROS_DOMAIN_ID")
+    d, where = resolve_domain(None, {})
+    assert 10 <= d < 210 and where.startswith("chosen")
+    for bad in ("abc", "233", "-1", "4.5"):
+        with pytest.raises(ConfigError, match=f"ROS_DOMAIN_ID '{bad}': accepted an integer 0-232"):
+            resolve_domain(None, {"ROS_DOMAIN_ID": bad})

@@ -253,13 +253,13 @@ def test_navigation_evaluates_from_the_recorded_run(nominal, tmp_path, default_c
     """The evaluation command's path from an MCAP file (rosbags): same figures as live, since the graph
     reproduces the in-process run."""
     from rocket_bringup.nav_eval import evaluate, from_mcap
-    rows = evaluate(*from_mcap(nominal.mcap, default_cfg.sensors.gnss.latency_s), tmp_path, "graph")
+    rows = evaluate(*from_mcap(nominal.mcap), tmp_path, "graph")
     assert len(rows["outages"]) == 1 and rows["outages"][0]["ratio"] >= 5.0
     assert rows["ekf"]["nees_fraction_in_95"] > 0.8
     assert all(Path(f).is_file() for f in rows["figures"])
 
 
-def test_sensor_stamps_are_sim_time_plus_latency(nominal):
+def test_sensor_stamps_are_times_of_validity_and_gnss_is_logged_after_its_latency(nominal):
     from rosbags.highlevel import AnyReader
     stamps = {"/imu/data": [], "/gnss/fix": []}
     with AnyReader([nominal.mcap]) as reader:
@@ -269,9 +269,40 @@ def test_sensor_stamps_are_sim_time_plus_latency(nominal):
             stamps[conn.topic].append((log_ns, h.stamp.sec * 1_000_000_000 + h.stamp.nanosec))
     imu = sorted(s for _, s in stamps["/imu/data"])
     assert set(np.diff(imu)) <= {2_500_000}                   # 400 Hz on the sim clock
+    assert len(stamps["/gnss/fix"]) > 2000
     for log_ns, st in stamps["/gnss/fix"]:
-        assert (st - 50_000_000) % 100_000_000 == 0          # epoch (10 Hz) + 50 ms latency
-        assert log_ns == st                                   # published when the latency has passed
+        assert st % 100_000_000 == 0                          # stamped at its epoch (10 Hz): the time of validity
+        assert log_ns == st + 50_000_000                      # published (and logged) when the 50 ms latency has passed
+
+
+def test_gnss_error_against_truth_at_the_header_stamp_is_the_configured_noise(nominal, default_cfg):
+    """A fix's stamp is its time of validity: against the ground truth of that instant (the launch-site ENU
+    pose, fix converted with pymap3d) the error per axis has zero mean (within 3 standard errors) and the
+    configured standard deviation (within 10 %) over the flight; stamped 50 ms late, as before, the boost's
+    climb alone put a bias of -14 m on Up."""
+    import pymap3d
+    from rosbags.highlevel import AnyReader
+    fixes, truth = [], {}
+    with AnyReader([nominal.mcap]) as reader:
+        conns = [c for c in reader.connections if c.topic in ("/gnss/fix", "/ground_truth/odom")]
+        for conn, _, raw in reader.messages(connections=conns):
+            m = reader.deserialize(raw, conn.msgtype)
+            st = m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec
+            if conn.topic == "/gnss/fix":
+                if m.status.status >= 0:
+                    fixes.append((st, m.latitude, m.longitude, m.altitude))
+            else:
+                p = m.pose.pose.position
+                truth[st] = (p.x, p.y, p.z)
+    site = default_cfg.launch
+    err = np.array([np.subtract(pymap3d.geodetic2enu(lat, lon, h, site.latitude_deg, site.longitude_deg,
+                                                     site.altitude_m), truth[st]) for st, lat, lon, h in fixes])
+    g = default_cfg.sensors.gnss
+    sigma = np.array([g.horizontal_sigma_m, g.horizontal_sigma_m, g.vertical_sigma_m])
+    n = len(err)
+    assert n > 2000
+    assert np.all(np.abs(err.mean(axis=0)) < 3.0 * sigma / np.sqrt(n)), err.mean(axis=0)
+    assert np.allclose(err.std(axis=0, ddof=1), sigma, rtol=0.10), err.std(axis=0, ddof=1)
 
 
 def test_paced_run_holds_the_wall_clock_and_reports_lateness(tmp_path):
@@ -279,7 +310,8 @@ def test_paced_run_holds_the_wall_clock_and_reports_lateness(tmp_path):
     time from step 0 (its last progress line) is 0.5 within 3 %, where as fast as possible runs at 1 to 3
     times real time on these machines (0.5, not 1, so that a slow machine cannot fail it: pacing can only
     slow a run down); the summary names the factor and the late steps; a piped stdout gets plain
-    progress lines. Where this user may take SCHED_FIFO, with --real-time-priority: the critical path
+    progress lines. Started without --domain-id under ROS_DOMAIN_ID=187, the run is on domain 187 and says
+    so at the start, in metadata.yaml (custom_data) and in the summary. Where this user may take SCHED_FIFO, with --real-time-priority: the critical path
     (dynamics, environment, aero, recovery) runs under it, the sensor node and the recorder in the fair
     class at nice 5, and no step is late (the critical path's cycle is a few ms of a 20 ms step)."""
     from rocket_bringup.launcher import OFF_PATH_NICE, check_rt_priority
@@ -294,8 +326,9 @@ def test_paced_run_holds_the_wall_clock_and_reports_lateness(tmp_path):
     cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
                          tmp_path / "paced.yaml", {"mission.name": "paced", "mission.max_time_s": 3.0}).resolve()
     p = subprocess.Popen([sys.executable, "-m", "rocket_bringup.cli", "run", "--config", str(cfg), "--runs-dir",
-                          str(tmp_path / "runs"), "--domain-id", "187", "--real-time-factor", "0.5"] + fifo,
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                          str(tmp_path / "runs"), "--real-time-factor", "0.5"] + fifo,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         env=dict(os.environ, ROS_DOMAIN_ID="187"))
     policies = {}
     t_end = time.monotonic() + 60
     while len(policies) < len(EXECUTABLES) and time.monotonic() < t_end and p.poll() is None:
@@ -316,6 +349,14 @@ def test_paced_run_holds_the_wall_clock_and_reports_lateness(tmp_path):
     assert last["t_s"] == pytest.approx(3.0) and last["rtf"] == pytest.approx(0.5, rel=0.03)
     assert "Paced at (x real time)" in out and "Steps late" in out
     assert "progress: t =" in out and "\r" not in out and "\x1b" not in out
+    assert out.splitlines()[0].startswith("ROS domain 187 (from ROS_DOMAIN_ID): a stack joins the run with ROS_DOMAIN_ID=187")
+    import json
+    import yaml
+    run = tmp_path / "runs" / "paced"
+    meta = yaml.safe_load((run / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert meta["custom_data"] == {"ros_domain_id": "187"}
+    assert json.loads((run / "summary.json").read_text())["ros_domain_id"] == 187
+    assert "ROS domain (ROS_DOMAIN_ID)" in out
     flight = flight_from_mcap(tmp_path / "runs" / "paced" / "paced.mcap")
     assert flight.real_time_factor == 0.5 and flight.late_steps >= 0
     if fifo:

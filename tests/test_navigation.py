@@ -62,7 +62,7 @@ def test_gnss_outage_follows_the_export_limit_and_the_reacquisition_time(flight,
     assert no_fix.min() == pytest.approx(first_over)
     assert no_fix.max() == pytest.approx(first_under + g.reacquisition_s - 1.0 / g.rate_hz)
     assert len(m.sensor.receiver.outages) == 1
-    # published latency_s after the measurement, stamped measurement time + latency
+    # published latency_s after the measurement (t), stamped with the measurement time
     assert np.allclose(fixes[:, 0] - fixes[:, 1], g.latency_s)
 
 

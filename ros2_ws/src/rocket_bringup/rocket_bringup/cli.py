@@ -74,7 +74,7 @@ def _navigation(cfg, args, models) -> int:
             print(f"navigation: {args.mcap}: file not found", file=sys.stderr)
             return 2
         try:
-            data = from_mcap(args.mcap, cfg.sensors.gnss.latency_s)
+            data = from_mcap(args.mcap)
         except ValueError as exc:
             print(f"navigation: {exc}", file=sys.stderr)
             return 2
@@ -107,6 +107,7 @@ def _number(kind, ok, accepted):
 _positive_int = _number(int, lambda v: v >= 1, "an integer >= 1")
 _non_negative_int = _number(int, lambda v: v >= 0, "an integer >= 0 (--workers 0: in this process, no Dask)")
 _positive_float = _number(float, lambda v: 0.0 < v <= 1000.0, "a number in (0, 1000], e.g. 1 for the wall clock")
+_domain_id = _number(int, lambda v: 0 <= v <= 232, "an integer 0-232 (a ROS domain id)")
 _rt_priority = _number(int, lambda v: 1 <= v <= 99, "a SCHED_FIFO priority, an integer 1-99")
 _fraction = _number(float, lambda v: 0.0 < v < 1.0, "a number in (0, 1), e.g. 0.001")
 
@@ -143,7 +144,9 @@ def main(argv=None) -> int:
             p.add_argument("--name", default=None, help="run name (default: mission.name)")
             p.add_argument("--runs-dir", default=None, help="parent folder of runs/<name>/ (default: recorder.output_dir)")
         if name == "run":
-            p.add_argument("--domain-id", type=int, default=None)
+            p.add_argument("--domain-id", type=_domain_id, default=None, metavar="N",
+                           help="the run's ROS domain (default: $ROS_DOMAIN_ID if set, else one chosen from the "
+                                "launcher's pid, printed at the start)")
             p.add_argument("--real-time-factor", type=_positive_float, default=None, metavar="R",
                            help="paced mode: /clock and the sensor topics at R times real time (1 = the wall "
                                 "clock); default: as fast as possible")

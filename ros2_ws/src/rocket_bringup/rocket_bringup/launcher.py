@@ -23,7 +23,7 @@ import signal
 import subprocess
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from rocket_core.config import ConfigError, load_config
@@ -114,6 +114,7 @@ class GraphResult:
     message: str
     failed_node: str = ""
     wall_s: float = 0.0
+    domain_id: int = -1
 
 
 class Graph:
@@ -206,6 +207,28 @@ def describe_exit(rc: int) -> str:
     return f"exited with code {rc}"
 
 
+MAX_DOMAIN_ID = 232          # the largest domain id Fast DDS maps to ports (RTPS port formula, PB 7400, DG 250)
+
+
+def resolve_domain(domain_id: int | None = None, environ=None) -> tuple:
+    """The run's ROS domain and where it came from: --domain-id, else the user's ROS_DOMAIN_ID, else one chosen
+    from the launcher's pid (10-209), so that two runs of this machine do not meet by default."""
+    environ = os.environ if environ is None else environ
+    if domain_id is not None:
+        where, text = "--domain-id", str(domain_id)
+    elif environ.get("ROS_DOMAIN_ID", "").strip():
+        where, text = "ROS_DOMAIN_ID", environ["ROS_DOMAIN_ID"].strip()
+    else:
+        return 10 + os.getpid() % 200, "chosen: neither --domain-id nor ROS_DOMAIN_ID set"
+    try:
+        d = int(text)
+    except ValueError:
+        d = -1
+    if not 0 <= d <= MAX_DOMAIN_ID:
+        raise ConfigError(f"{where} {text!r}: accepted an integer 0-{MAX_DOMAIN_ID} (the ROS domain of the run)")
+    return d, f"from {where}"
+
+
 def check_rt_priority(priority: int):
     """Refuse a real-time priority the kernel will not grant, before any node starts (tried on a thread of
     this process, then put back)."""
@@ -265,7 +288,9 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     for stale in (mcap_path, run_dir / "metadata.yaml", run_dir / "summary.json"):
         if stale.exists():
             stale.unlink()
-    domain = domain_id if domain_id is not None else 10 + os.getpid() % 200
+    domain, source = resolve_domain(domain_id)
+    if not quiet:
+        print(f"ROS domain {domain} ({source}): a stack joins the run with ROS_DOMAIN_ID={domain}", flush=True)
     graph = Graph(config_path, run_dir, domain, node_command, cfg.mission.real_time_priority)
     graph.env.update(env or {})
     view = None if quiet else ProgressView(graph.log_dir / "dynamics.log")
@@ -312,7 +337,7 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     if mcap_path.exists() and not mcap_io.is_complete(mcap_path):
         kept = mcap_io.recover(mcap_path)
         message += f"\n  recorder did not close {mcap_path}; recovered {kept} complete messages"
-    return GraphResult(code, run_dir, mcap_path, message, failed, time.monotonic() - t0)
+    return GraphResult(code, run_dir, mcap_path, message, failed, time.monotonic() - t0, domain)
 
 
 def main_run(config_path, name=None, runs_dir=None, domain_id=None) -> int:
@@ -331,7 +356,7 @@ def main_run(config_path, name=None, runs_dir=None, domain_id=None) -> int:
         except Exception as exc:   # a run stopped before step 0 has nothing to summarise
             print(f"no summary: {exc}", file=sys.stderr)
             return res.code
-        s = summarize(flight)
+        s = replace(summarize(flight), ros_domain_id=res.domain_id)
         (res.run_dir / "summary.json").write_text(s.to_json())
         from .plots import plot_flight
         plot_flight(flight, res.run_dir, res.run_dir.name)

@@ -92,6 +92,7 @@ class BagWriter:
         self.last_ns = 0
         self._seq = 0
         self.closed = False
+        self.custom_data = {}          # rosbag2's custom_data (string -> string): the run's ROS domain
 
     def add_topic(self, topic: str, type_name: str, qos_yaml: str):
         if type_name not in self._schemas:
@@ -129,7 +130,7 @@ class BagWriter:
             "compression_format": "", "compression_mode": "",
             "files": [{"path": self.path.name, "starting_time": {"nanoseconds_since_epoch": start},
                        "duration": {"nanoseconds": self.last_ns - start}, "message_count": sum(self.counts.values())}],
-            "custom_data": {}, "ros_distro": "jazzy"}}
+            "custom_data": dict(self.custom_data), "ros_distro": "jazzy"}}
 
     def close(self):
         if self.closed:

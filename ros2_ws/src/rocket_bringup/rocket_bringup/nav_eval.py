@@ -53,8 +53,8 @@ def live(cfg, models=None, also=None):
             ev.outages_from_status(g[:, 0], g[:, 1]), truth[-1][0]), result
 
 
-def from_mcap(path: Path, latency_s: float = 0.0):
-    """The same from a recorded run; the fix's measurement time is its stamp less the latency."""
+def from_mcap(path: Path):
+    """The same from a recorded run; a fix's measurement time is its header stamp."""
     rows = {k: [] for k in NAV_TOPICS}
     with AnyReader([Path(path)]) as reader:
         conns = [c for c in reader.connections if c.topic in NAV_TOPICS]
@@ -64,7 +64,7 @@ def from_mcap(path: Path, latency_s: float = 0.0):
         for conn, _, raw in reader.messages(connections=conns):
             m = reader.deserialize(raw, conn.msgtype)
             if conn.topic == "/gnss/fix":
-                rows[conn.topic].append((stamp_s(m.header) - latency_s, m.status.status))
+                rows[conn.topic].append((stamp_s(m.header), m.status.status))
                 continue
             p, q, v = m.pose.pose.position, m.pose.pose.orientation, m.twist.twist.linear
             rows[conn.topic].append((stamp_s(m.header), (p.x, p.y, p.z), (q.w, q.x, q.y, q.z), (v.x, v.y, v.z),

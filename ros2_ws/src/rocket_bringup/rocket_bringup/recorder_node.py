@@ -1,4 +1,7 @@
-"""recorder node: writes every topic of the schedule to MCAP, raw CDR, log time = sim time.
+"""recorder node: writes every topic of the schedule to MCAP, raw CDR, log time = the sim time it was published.
+
+The log time is the header stamp, plus the latency for a topic stamped at its time of validity
+(``schedule.publish_delays_s``: the GNSS fix and velocity).
 
 It is a lockstep participant: it acknowledges each state it has written, so dynamics
 never runs more than one step ahead of it. On /lockstep/status FINISHED it drains
@@ -7,6 +10,7 @@ until every per-step topic holds the final step, closes the file, and says
 """
 from __future__ import annotations
 
+import os
 import sys
 import time
 from pathlib import Path
@@ -18,7 +22,7 @@ from rocket_msgs.msg import RunStatus, StepAck
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import EXIT_OK, load_node_config, msg_class, spin_node, steady_timer
 from rocket_core.ros.qos import profile, qos_yaml
-from rocket_core.schedule import TOPICS, acknowledges, outputs_of
+from rocket_core.schedule import TOPICS, acknowledges, outputs_of, publish_delays_s
 
 from .mcap_io import BagWriter, stamp_ns
 
@@ -33,11 +37,15 @@ class RecorderNode(Node):
         self.declare_parameter("run_dir", "", ParameterDescriptor(description="folder of this run's MCAP file"))
         run_dir = self.get_parameter("run_dir").value or str(Path(self.cfg.recorder.output_dir) / self.cfg.mission.name)
         self.bag = BagWriter(Path(run_dir), self.cfg.mission.name, self.cfg.recorder.chunk_size_bytes)
+        self.bag.custom_data["ros_domain_id"] = os.environ.get("ROS_DOMAIN_ID", "0")
         self.last_step = {}
+        delays = publish_delays_s(self.cfg)
         for key, topic in TOPICS.items():
             qos = profile(topic.qos)
             self.bag.add_topic(topic.name, topic.type, "".join(qos_yaml(qos) for _ in topic.producers))
-            self.create_subscription(msg_class(topic.type), topic.name, self._make_cb(key, topic.name), qos, raw=True)
+            delay_ns = round(delays.get(key, 0.0) * 1e9)
+            self.create_subscription(msg_class(topic.type), topic.name, self._make_cb(key, topic.name, delay_ns), qos,
+                                     raw=True)
         (ack,) = outputs_of("recorder")
         self.ack_pub = self.create_publisher(StepAck, TOPICS[ack].name, profile(TOPICS[ack].qos))
         self.ready_pub = self.create_publisher(StepAck, TOPICS["ready"].name, profile("latched"))
@@ -47,11 +55,11 @@ class RecorderNode(Node):
         self.exit_at = None
         steady_timer(self, 0.05, self._tick)
 
-    def _make_cb(self, key, name):
+    def _make_cb(self, key, name, delay_ns=0):
         def cb(data):
             if self.bag.closed:
                 return
-            self.bag.write(name, data)
+            self.bag.write(name, data, stamp_ns(data) + delay_ns if delay_ns else None)
             if key == "state":
                 step = cv.STATE.decode(data)[cv.STEP]
                 if acknowledges(step):

@@ -60,7 +60,7 @@ class ExportLimitCfg(_Strict):
 class GnssCfg(_Strict):
     frame_id: str = "gnss_link"
     rate_hz: float = Field(gt=0, le=100)
-    latency_s: float = Field(default=0.0, ge=0, le=2.0, description="stamp = measurement time + latency")
+    latency_s: float = Field(default=0.0, ge=0, le=2.0, description="published this long after the measurement, stamped with the measurement time")
     horizontal_sigma_m: float = Field(ge=0, le=1000)
     vertical_sigma_m: float = Field(ge=0, le=1000)
     velocity_sigma_mps: float = Field(default=0.1, ge=0, le=100)

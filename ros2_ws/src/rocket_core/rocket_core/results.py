@@ -99,6 +99,7 @@ class Summary:
     real_time_factor: float = 0.0
     late_steps: int = -1
     max_lateness_ms: float = math.nan
+    ros_domain_id: int = -1                  # the graph's ROS domain (-1: not a graph run)
 
     def to_json(self) -> str:
         return json.dumps({k: (None if isinstance(v, float) and math.isnan(v) else v)
@@ -173,12 +174,14 @@ _PACED = (
     ("late_steps", f"Steps late (> {LATE_TOLERANCE_S * 1e3:g} ms after deadline)", "-", "{:d}"),
     ("max_lateness_ms", "Largest lateness", "ms", "{:.2f}"),
 )
+_DOMAIN = (("ros_domain_id", "ROS domain (ROS_DOMAIN_ID)", "-", "{:d}"),)
 
 
 def format_summary(s: Summary, title: str = "") -> str:
     """The summary as an aligned text table."""
     rows = []
-    for key, label, unit, fmt in _LABELS + (_PACED if s.real_time_factor > 0 else ()):
+    extra = (_PACED if s.real_time_factor > 0 else ()) + (_DOMAIN if s.ros_domain_id >= 0 else ())
+    for key, label, unit, fmt in _LABELS + extra:
         v = getattr(s, key)
         if key == "max_dynamic_pressure_pa":
             v = v / 1000.0

@@ -174,6 +174,14 @@ def needed_steps(k: int, final: bool = False) -> dict:
     return {"environment": k, "aero_loads": k, "recovery_loads": k, "sensor_ack": ack, "recorder_ack": ack}
 
 
+def publish_delays_s(cfg) -> dict:
+    """Topic key -> how long after its header stamp a message is published (sim time), for the topics whose
+    stamp is a time of validity earlier than the step that publishes it: the GNSS fix and velocity, stamped
+    at the measurement and published ``sensors.gnss.latency_s`` later. The recorder logs them then."""
+    lat = cfg.sensors.gnss.latency_s
+    return {"gnss": lat, "gnss_vel": lat}
+
+
 def critical_path() -> tuple:
     """The participants dynamics waits for at every step, and dynamics: the lockstep's critical path.
 

@@ -32,7 +32,7 @@ def imu_to_cdr(s) -> bytes:
 def gnss_to_cdr(g) -> bytes:
     ve, vn, vu = g.variance_enu
     kind = NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN if g.status == 0 else NavSatFix.COVARIANCE_TYPE_UNKNOWN
-    return GNSS.encode((*stamp_pair(g.t), g.frame_id, g.status, NavSatStatus.SERVICE_GPS, g.latitude_deg,
+    return GNSS.encode((*stamp_pair(g.t_measured), g.frame_id, g.status, NavSatStatus.SERVICE_GPS, g.latitude_deg,
                         g.longitude_deg, g.altitude_m, ve, 0.0, 0.0, 0.0, vn, 0.0, 0.0, 0.0, vu, kind))
 
 
@@ -43,7 +43,7 @@ def gnss_velocity_to_cdr(g) -> bytes:
     cov = [0.0] * 36
     cov[0] = cov[7] = cov[14] = var
     cov[21] = cov[28] = cov[35] = ang
-    return GNSS_VELOCITY.encode((*stamp_pair(g.t), g.frame_id, *g.velocity_enu, 0.0, 0.0, 0.0, *cov))
+    return GNSS_VELOCITY.encode((*stamp_pair(g.t_measured), g.frame_id, *g.velocity_enu, 0.0, 0.0, 0.0, *cov))
 
 
 def baro_to_cdr(b) -> bytes:

@@ -9,8 +9,9 @@ misalignment, biases, noise, g-sensitivity, saturation (counted), quantisation.
 Orientation is not reported (covariance[0] = -1).
 GNSS: fixes at the configured rate from the true position and velocity with Gaussian noise;
 cut by the export limits (altitude and speed, 'and' or 'or'), lost above a specific-force
-level, back only after the reacquisition time once the conditions clear; published
-``latency_s`` after the measurement and stamped measurement time + latency.
+level, back only after the reacquisition time once the conditions clear; stamped with the
+measurement time (the time of validity, as a receiver's solution is) and published ``latency_s``
+later (the recorder logs it at that sim time).
 Barometer: the environment's static pressure through a first-order lag (exact discrete
 update every step), noise, quantisation. Magnetometer: WMM2025 (pygeomag) at the true
 position and configured date, rotated into the body, soft- and hard-iron, noise.
@@ -46,8 +47,8 @@ class ImuSample:
 
 @dataclass(frozen=True)
 class GnssFix:
-    t: float                       # stamp: measurement time + latency
-    t_measured: float
+    t: float                       # when it is published: measurement time + latency
+    t_measured: float              # the header stamp: time of validity
     frame_id: str
     latitude_deg: float
     longitude_deg: float

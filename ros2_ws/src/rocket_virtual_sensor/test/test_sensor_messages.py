@@ -60,7 +60,7 @@ def test_no_fix_is_marked_and_carries_no_position():
     m = gnss_to_msg(GnssFix(5.05, 5.0, "gnss_link", nan, nan, nan, (nan, nan, nan), -1))
     assert m.status.status == -1                         # STATUS_NO_FIX
     assert m.position_covariance_type == NavSatFix.COVARIANCE_TYPE_UNKNOWN
-    assert (m.header.stamp.sec, m.header.stamp.nanosec) == (5, 50000000)
+    assert (m.header.stamp.sec, m.header.stamp.nanosec) == (5, 0)          # the measurement time, not 5.05
     v = deserialize_message(sc.gnss_velocity_to_cdr(GnssFix(5.05, 5.0, "gnss_link", nan, nan, nan, (nan,) * 3, -1)),
                             TwistWithCovarianceStamped)
     assert all(math.isnan(x) for x in v.twist.covariance[[0, 7, 14, 21, 28, 35]])
