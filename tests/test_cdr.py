@@ -30,7 +30,8 @@ from rocket_core.ros.participant import msg_class
 from rocket_core.schedule import TOPICS
 
 MSG_DIR = Path(__file__).resolve().parents[1] / "ros2_ws" / "src" / "rocket_msgs" / "msg"
-TYPES = sorted({t.type for t in TOPICS.values()})
+TF_TYPE = "tf2_msgs/msg/TFMessage"      # a sequence of messages: rocket_core.ros.cdr.encode_tf_message
+TYPES = sorted({t.type for t in TOPICS.values()} - {TF_TYPE})
 
 
 @pytest.fixture(scope="module")
@@ -127,3 +128,29 @@ def test_wrong_value_count_and_unsupported_types_name_what_is_wrong():
             return {"text": "wstring"}
     with pytest.raises(CodecError, match="text: wide strings are not supported"):
         Codec(WideText)
+
+
+_TEXT = st.text(st.characters(blacklist_categories=("Cs",), blacklist_characters="\x00"), max_size=12)
+_TRANSFORM = st.tuples(st.integers(-2**31, 2**31 - 1), st.integers(0, 2**32 - 1), _TEXT, _TEXT,
+                       *[st.floats(allow_nan=True, allow_infinity=True)] * 7)
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.lists(_TRANSFORM, max_size=5))
+def test_tf_messages_equal_two_independent_serialisers(typestore, transforms):
+    """The /tf and /tf_static bytes (a sequence of TransformStamped, written by encode_tf_message) against
+    rclpy and rosbags, as above; rclpy deserialises them to the same transforms."""
+    from rocket_core.ros.cdr import encode_tf_message
+    from tf2_msgs.msg import TFMessage
+    ours = encode_tf_message(transforms)
+    msg = deserialize_message(ours, TFMessage)
+    got = [(t.header.stamp.sec, t.header.stamp.nanosec, t.header.frame_id, t.child_frame_id,
+            t.transform.translation.x, t.transform.translation.y, t.transform.translation.z,
+            t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w)
+           for t in msg.transforms]
+    assert _same(tuple(map(tuple, got)), tuple(map(tuple, transforms)))
+    ref = serialize_message(msg)
+    assert len(ref) >= len(ours)
+    differ = [i for i in range(len(ours)) if ours[i] != ref[i]]
+    assert all(ours[i] == 0 for i in differ), f"non-padding bytes differ at {differ}"
+    assert ours == bytes(typestore.serialize_cdr(typestore.deserialize_cdr(ref[:len(ours)], TF_TYPE), TF_TYPE))

@@ -388,7 +388,8 @@ def test_a_plain_rclpy_subscriber_reads_every_topic_of_a_live_run(tmp_path):
     finally:
         listener.kill()
     got = json.loads(out.read_text())
-    recorded = {k: [mcap_io.stamp_ns(raw) for _, raw in v] for k, v in read_all(res.mcap).items()}
+    types = {t.name: t.type for t in TOPICS.values()}
+    recorded = {k: [mcap_io.stamp_ns(raw, types[k]) for _, raw in v] for k, v in read_all(res.mcap).items()}
     assert set(recorded) == {t.name for t in TOPICS.values()}
     assert len(recorded["/rocket/state"]) == 201
     # the graph does not wait for a subscriber that is not a participant: it gets what is published
@@ -405,6 +406,23 @@ def test_a_plain_rclpy_subscriber_reads_every_topic_of_a_live_run(tmp_path):
     assert seen["/imu/data"]["orientation_cov0"] == -1.0 and seen["/imu/data"]["accel_z"] != 0.0
     assert seen["/ground_truth/odom"]["child_frame_id"] == "base_link"
     assert seen["/rocket/environment"]["frame_id"] == "ned"
+    # TF (REP-105), read with rclpy's ordinary API: map -> odom identity on /tf_static (the truth does not
+    # drift), odom -> base_link equal to the ground truth at every stamp (the same doubles), the IMU at its
+    # station 1.19 m from the nose relative to the CG of that instant, the other sensors modelled at the CG
+    poses = got["poses"]
+    identity = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]
+    static = {(r[0], r[1]): r[2:] for r in poses["static"]}
+    assert static == {("map", "odom"): identity, ("map", "nav/odom"): identity, ("base_link", "gnss_link"): identity,
+                      ("base_link", "baro_link"): identity, ("base_link", "mag_link"): identity}
+    assert len(poses["tf"]) == len([s for s in recorded["/tf"] if s >= first])
+    nav_frames = 0
+    for stamp, rows in poses["tf"].items():
+        tree = {(r[0], r[1]): r[2:] for r in rows}
+        assert tree[("odom", "base_link")] == poses["truth"][stamp], stamp
+        lever = tree[("base_link", "imu_link")]
+        assert lever[0] == pytest.approx(poses["cg"][stamp] - 1.19, abs=1e-12) and lever[1:] == identity[1:]
+        nav_frames += ("nav/odom", "nav/base_link") in tree
+    assert nav_frames == pytest.approx(len(poses["tf"]) / 2, abs=2)      # the EKF at 50 Hz, steps at 100 Hz
 
 
 def _gone_within(cfg: Path, limit_s: float) -> bool:

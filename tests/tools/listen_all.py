@@ -1,6 +1,7 @@
 """A plain rclpy subscriber of every topic of the schedule, as a user's stack would be: ordinary
 (not raw) subscriptions, so rclpy's own deserialisation reads each message. Keeps each message's
-stamp and a few fields, and writes a JSON file when /lockstep/status says the run ended.
+stamp and a few fields (the TF tree's transforms and the ground truth's pose by stamp), and writes a
+JSON file when /lockstep/status says the run ended.
 
     python tests/tools/listen_all.py OUT.json      (ROS_DOMAIN_ID of the run; prints 'listening')
 """
@@ -22,20 +23,34 @@ def main():
     node = Node("listen_all")
     stamps = {t.name: [] for t in TOPICS.values()}
     seen = {}
+    poses = {"tf": {}, "truth": {}, "static": [], "cg": {}}      # the TF tree against the ground truth
+
+    def tf_row(t):
+        r, q = t.transform.translation, t.transform.rotation
+        return [t.header.frame_id, t.child_frame_id, r.x, r.y, r.z, q.x, q.y, q.z, q.w]
     done = {"at": None}
 
     def make_cb(key, name):
         def cb(msg):
             header = getattr(msg, "header", None)
+            if hasattr(msg, "transforms"):                     # tf2_msgs/TFMessage: each transform has its header
+                header = msg.transforms[0].header
             st = header.stamp if header is not None else msg.clock
             stamps[name].append(st.sec * 1_000_000_000 + st.nanosec)
             seen[name] = {"type": type(msg).__name__, "frame_id": header.frame_id if header is not None else None}
             if key == "state":
                 seen[name].update(step=msg.step, altitude_m=msg.altitude_m, mass_kg=msg.mass_kg)
+                poses["cg"][stamps[name][-1]] = msg.cg_from_nose_m
             elif key == "imu":
                 seen[name].update(accel_z=msg.linear_acceleration.z, orientation_cov0=msg.orientation_covariance[0])
             elif key == "ground_truth":
                 seen[name].update(child_frame_id=msg.child_frame_id, qw=msg.pose.pose.orientation.w)
+                p, q = msg.pose.pose.position, msg.pose.pose.orientation
+                poses["truth"][stamps[name][-1]] = [p.x, p.y, p.z, q.x, q.y, q.z, q.w]
+            elif key == "tf":
+                poses["tf"][stamps[name][-1]] = [tf_row(t) for t in msg.transforms]
+            elif key == "tf_static":
+                poses["static"] += [tf_row(t) for t in msg.transforms]
             elif key == "status" and msg.status != 0:
                 done["at"] = time.monotonic()
         return cb
@@ -49,7 +64,7 @@ def main():
         if done["at"] is not None and time.monotonic() - done["at"] > 2.0:   # let the last messages in
             break
     with open(out_path, "w") as f:
-        json.dump({"stamps": stamps, "seen": seen}, f)
+        json.dump({"stamps": stamps, "seen": seen, "poses": poses}, f)
     node.destroy_node()
     rclpy.try_shutdown()
 

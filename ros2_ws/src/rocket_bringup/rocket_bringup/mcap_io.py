@@ -69,9 +69,15 @@ def type_hash(type_name: str) -> str:
         return ""
 
 
-def stamp_ns(data: bytes) -> int:
-    """Sim time [ns] of a CDR message whose first field is a Time (Header.stamp or Clock.clock)."""
-    sec, nsec = struct.unpack_from("<iI", data, 4)
+# where the stamp sits in a message that does not start with one: a TFMessage's first transform's
+# header follows the sequence's count (the twin's TF messages are never empty)
+STAMP_OFFSET = {"tf2_msgs/msg/TFMessage": 8}
+
+
+def stamp_ns(data: bytes, type_name: str = "") -> int:
+    """Sim time [ns] of a CDR message whose first field is a Time (Header.stamp or Clock.clock), or of a
+    type in STAMP_OFFSET."""
+    sec, nsec = struct.unpack_from("<iI", data, STAMP_OFFSET.get(type_name, 4))
     return sec * 1_000_000_000 + nsec
 
 
@@ -106,7 +112,7 @@ class BagWriter:
         self._types[topic] = (type_name, qos_yaml)
 
     def write(self, topic: str, data: bytes, log_ns: int | None = None):
-        t = stamp_ns(data) if log_ns is None else log_ns
+        t = stamp_ns(data, self._types[topic][0]) if log_ns is None else log_ns
         self._w.add_message(self._channels[topic], log_time=t, publish_time=t, data=data, sequence=self._seq)
         self._seq += 1
         if self._seq % 200 == 0:

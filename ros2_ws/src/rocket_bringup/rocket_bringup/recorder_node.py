@@ -59,7 +59,7 @@ class RecorderNode(Node):
         def cb(data):
             if self.bag.closed:
                 return
-            self.bag.write(name, data, stamp_ns(data) + delay_ns if delay_ns else None)
+            self.bag.write(name, data, stamp_ns(data, TOPICS[key].type) + delay_ns if delay_ns else None)
             if key == "state":
                 step = cv.STATE.decode(data)[cv.STEP]
                 if acknowledges(step):

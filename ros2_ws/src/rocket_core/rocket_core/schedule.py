@@ -92,6 +92,8 @@ SPECS = {
     "nav": TopicSpec("/nav/odom", "nav_msgs/msg/Odometry", "sensor", False),
     "dead_reckoning": TopicSpec("/nav/dead_reckoning", "nav_msgs/msg/Odometry", "sensor", False),
     "ground_truth": TopicSpec("/ground_truth/odom", "nav_msgs/msg/Odometry", "sensor", True),
+    "tf": TopicSpec("/tf", "tf2_msgs/msg/TFMessage", "sensor", True),
+    "tf_static": TopicSpec("/tf_static", "tf2_msgs/msg/TFMessage", "latched", False),
     "sensor_ack": TopicSpec("/lockstep/sensor_ack", "rocket_msgs/msg/StepAck", "lockstep", False),
     "recorder_ack": TopicSpec("/lockstep/recorder_ack", "rocket_msgs/msg/StepAck", "lockstep", False),
     "events": TopicSpec("/rocket/events", "rocket_msgs/msg/FlightEvent", "latched", False),
@@ -99,7 +101,7 @@ SPECS = {
     "status": TopicSpec("/lockstep/status", "rocket_msgs/msg/RunStatus", "latched", False),
 }
 
-SENSOR_TOPICS = ("imu", "gnss", "gnss_vel", "baro", "mag", "nav", "dead_reckoning", "ground_truth")
+SENSOR_TOPICS = ("imu", "gnss", "gnss_vel", "baro", "mag", "nav", "dead_reckoning", "ground_truth", "tf", "tf_static")
 # The stage table: the one statement of the data flow. The in-process runner executes it in this
 # order, every node takes its subscriptions and publications from it, the launch files start its
 # participants, and each topic's producers and consumers below are derived from it.

@@ -11,7 +11,7 @@ from geometry_msgs.msg import TwistWithCovarianceStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import FluidPressure, Imu, MagneticField, NavSatFix, NavSatStatus
 
-from rocket_core.ros.cdr import codec
+from rocket_core.ros.cdr import codec, encode_tf_message
 from rocket_core.ros.conversions import stamp_pair
 
 IMU, GNSS, GNSS_VELOCITY, BARO, MAG, ODOMETRY = (codec(c) for c in (Imu, NavSatFix, TwistWithCovarianceStamped,
@@ -68,3 +68,10 @@ def nav_to_cdr(o) -> bytes:
 def truth_to_cdr(o) -> bytes:
     """Ground truth (TruthOdometry) as nav_msgs/Odometry, covariances zero."""
     return _odometry(o, _ZERO36, _ZERO36, o.angular_velocity_flu)
+
+
+def tf_to_cdr(ts) -> bytes:
+    """A TransformSet (rocket_virtual_sensor.model) as tf2_msgs/TFMessage, every transform stamped ts.t."""
+    sec, nsec = stamp_pair(ts.t)
+    return encode_tf_message([(sec, nsec, f.parent, f.child, *f.translation, *f.rotation_xyzw)
+                              for f in ts.transforms])

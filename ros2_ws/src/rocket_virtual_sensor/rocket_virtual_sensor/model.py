@@ -16,6 +16,11 @@ Barometer: the environment's static pressure through a first-order lag (exact di
 update every step), noise, quantisation. Magnetometer: WMM2025 (pygeomag) at the true
 position and configured date, rotated into the body, soft- and hard-iron, noise.
 Ground truth: pose of the CG in the launch-site ENU frame ('map'), body FLU ('base_link').
+TF (REP-105): ``map -> odom`` (identity: the truth does not drift) ``-> base_link`` (the truth) and
+``base_link -> imu_link`` (the IMU's station relative to the CG, which moves along the axis as the
+propellant burns: on /tf each step, not static, unless the IMU sits at the CG); the GNSS, barometer
+and magnetometer are modelled at the CG (identity, static). The EKF's estimate is a tree of its
+own under ``map``: ``map -> nav/odom`` (identity) ``-> nav/base_link`` at the navigation rate.
 """
 from __future__ import annotations
 
@@ -144,6 +149,29 @@ class SensorOutputs:
     mag: Optional[MagSample] = None
     nav: object = None             # rocket_virtual_sensor.navigation.NavEstimate (filter)
     dead_reckoning: object = None  # the same, IMU only
+    tf: Optional[TransformSet] = None          # /tf of this step
+    tf_static: Optional[TransformSet] = None   # /tf_static, at the first step only
+
+
+FRAME_MAP, FRAME_ODOM, FRAME_BASE = "map", "odom", "base_link"
+FRAME_NAV_ODOM, FRAME_NAV_BASE = "nav/odom", "nav/base_link"
+_IDENTITY = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))
+
+
+@dataclass(frozen=True)
+class FrameTransform:
+    parent: str
+    child: str
+    translation: tuple             # m, the child's origin in the parent frame
+    rotation_xyzw: tuple           # the child's orientation in the parent frame (geometry_msgs order)
+
+
+@dataclass(frozen=True)
+class TransformSet:
+    """The transforms of one tf2_msgs/TFMessage, all stamped t."""
+
+    t: float
+    transforms: tuple
 
 
 def _cross(a, b):
@@ -233,6 +261,7 @@ class SensorModel:
         self.wmm = GeoMag(coefficients_file="wmm/WMM_2025.COF")
         self._make_navigation = navigation
         self.navigation = None         # built at the pad, from the first state
+        self.static_sent = False
 
     # ------------------------------------------------------------------ IMU
     def _imu_truth(self, state):
@@ -351,7 +380,40 @@ class SensorModel:
             nav, dr = self.navigation.step(state.step, state.t, imu, gnss, baro, mag)
         if nav is not None:
             nav, dr = self.local.odometry(nav), self.local.odometry(dr)
-        return SensorOutputs(imu, gnss, self.truth(state), baro, mag, nav, dr)
+        truth = self.truth(state)
+        first = not self.static_sent
+        self.static_sent = True
+        return SensorOutputs(imu, gnss, truth, baro, mag, nav, dr, self.transforms(state, truth, nav),
+                             self.static_transforms(state.t) if first else None)
+
+    # ------------------------------------------------------------------ TF
+    def _imu_lever_flu(self, state) -> tuple:
+        """The IMU's origin relative to the CG, FLU (the station is measured aft of the nose)."""
+        ry, rz = self.imu_radial
+        return (state.x_cg - self.imu_station, -ry, -rz)
+
+    def transforms(self, state, truth: TruthOdometry, nav=None) -> TransformSet:
+        """/tf of this step: the truth's odom -> base_link, the IMU's lever arm (when not at the CG) and,
+        on a navigation step, the EKF's nav/odom -> nav/base_link."""
+        w, x, y, z = truth.orientation_flu_enu
+        out = [FrameTransform(FRAME_ODOM, FRAME_BASE, truth.position_enu, (x, y, z, w))]
+        if self.imu_station is not None:
+            out.append(FrameTransform(FRAME_BASE, self.imu_cfg.frame_id, self._imu_lever_flu(state), _IDENTITY[1]))
+        if nav is not None:
+            w, x, y, z = nav.orientation_flu_enu
+            out.append(FrameTransform(FRAME_NAV_ODOM, FRAME_NAV_BASE, nav.position_enu, (x, y, z, w)))
+        return TransformSet(state.t, tuple(out))
+
+    def static_transforms(self, t: float) -> TransformSet:
+        """/tf_static: the identities of the two trees' map -> odom, and the sensors modelled at the CG."""
+        out = [FrameTransform(FRAME_MAP, FRAME_ODOM, *_IDENTITY)]
+        if self._make_navigation is not None:
+            out.append(FrameTransform(FRAME_MAP, FRAME_NAV_ODOM, *_IDENTITY))
+        at_cg = [self.gnss_cfg.frame_id, self.baro_cfg.frame_id, self.mag_cfg.frame_id]
+        if self.imu_station is None:
+            at_cg.insert(0, self.imu_cfg.frame_id)
+        out += [FrameTransform(FRAME_BASE, f, *_IDENTITY) for f in dict.fromkeys(at_cg)]
+        return TransformSet(t, tuple(out))
 
     def truth(self, state) -> TruthOdometry:
         lf = self.local

@@ -35,6 +35,9 @@ class SensorNode(Participant):
             self.publish("nav", sc.nav_to_cdr(out.nav))
             self.publish("dead_reckoning", sc.nav_to_cdr(out.dead_reckoning))
         self.publish("ground_truth", sc.truth_to_cdr(out.truth))
+        self.publish("tf", sc.tf_to_cdr(out.tf))
+        if out.tf_static is not None:
+            self.publish("tf_static", sc.tf_to_cdr(out.tf_static))
         if acknowledges(step):
             self.publish("sensor_ack", cv.ack_to_cdr(step, state.t, "virtual_sensor"))
 

@@ -276,3 +276,28 @@ def _set(msg, path: str, value):
 def codec(cls) -> Codec:
     """The (shared) codec of a message class."""
     return Codec(cls)
+
+
+_TIME = struct.Struct("<iI")
+_SEVEN_F64 = struct.Struct("<7d")
+
+
+def encode_tf_message(transforms) -> bytes:
+    """tf2_msgs/msg/TFMessage, a sequence of geometry_msgs/TransformStamped (which the flat codec does not
+    take): ``transforms`` holds (sec, nanosec, frame_id, child_frame_id, tx, ty, tz, qx, qy, qz, qw) each.
+    The same wire rules as ``Codec.encode`` (alignment from the end of the encapsulation header)."""
+    buf = bytearray(ENCAPSULATION)
+    buf += _U32.pack(len(transforms))
+
+    def align(n):
+        buf.extend(b"\0" * (-(len(buf) - 4) % n))
+    for sec, nsec, parent, child, *values in transforms:
+        align(4)
+        buf += _TIME.pack(sec, nsec)
+        for name in (parent, child):
+            raw = name.encode() + b"\0"
+            align(4)
+            buf += _U32.pack(len(raw)) + raw
+        align(8)
+        buf += _SEVEN_F64.pack(*values)
+    return bytes(buf)
