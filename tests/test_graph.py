@@ -464,3 +464,65 @@ def test_no_node_outlives_a_killed_launcher(tmp_path):
     proc.kill()
     proc.wait(timeout=10)
     assert _gone_within(cfg, 10.0), f"nodes left: {[pid for pid, _ in node_processes(cfg)]}"
+
+
+def test_view_writes_an_rrd_that_rerun_reads_back(nominal, tmp_path):
+    """`rocket-twin view` of the nominal recording: the .rrd, read back with Rerun's own reader, holds every
+    entity the README names, one vehicle pose per step, and the altitude series whose maximum is the
+    apogee that rosbags reads from the same MCAP (flight_from_mcap)."""
+    import rerun as rr
+    from rocket_bringup.view import ENTITIES
+    out = tmp_path / "nominal.rrd"
+    p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "view", str(nominal.mcap), "--out", str(out)],
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    reader = rr.chunk.RrdReader(str(out))
+    assert [s.application_id for s in reader.recordings()] == ["rocket_twin"] and reader.blueprints()
+    rows, altitude = {}, []
+    for chunk in reader.stream():
+        rows[chunk.entity_path] = rows.get(chunk.entity_path, 0) + chunk.num_rows
+        if chunk.entity_path == "/flight/altitude_m" and not chunk.is_static:
+            batch = chunk.to_record_batch()
+            col = next(c for c in batch.schema.names if c.endswith("Scalars:scalars"))
+            altitude += [v[0] for v in batch.column(col).to_pylist()]
+    assert {"/" + e for e in ENTITIES} <= set(rows)
+    flight = flight_from_mcap(nominal.mcap)
+    assert rows["/world/vehicle"] == len(flight.t)
+    assert max(altitude) == pytest.approx(float(np.max(flight.height_agl_m)), abs=1e-9)
+
+
+def test_the_web_viewer_shows_the_run_in_a_real_browser(nominal, tmp_path):
+    """`rocket-twin view --serve` (rerun-sdk's gRPC server and web viewer) opened in headless Chromium: the
+    page is Rerun's viewer and, once the run has streamed in, not blank (grey-level spread) and not the
+    viewer's empty welcome screen (taken first, from the same server without the data URL: over 1 % of the
+    pixels differ from it by more than 40 grey levels)."""
+    import io
+    import shutil
+    from PIL import Image
+    sys.path.insert(0, str(Path(__file__).parent / "tools"))
+    from screenshot import free_port, shoot
+    if shutil.which("chromium") is None:
+        pytest.skip("Debian's chromium is not installed (.ci/run installs it)")
+
+    def grey(png):
+        return np.asarray(Image.open(io.BytesIO(png)).convert("L")).astype(float)
+
+    def differs(png, ref):
+        a, b = grey(png), grey(ref)
+        return a.shape == b.shape and (np.abs(a - b) > 40).mean() > 0.01
+    web, grpc = free_port(), free_port()
+    proc = subprocess.Popen([sys.executable, "-m", "rocket_bringup.cli", "view", str(nominal.mcap), "--serve",
+                             "--no-browser", "--web-port", str(web), "--grpc-port", str(grpc)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        line = proc.stdout.readline()
+        assert line.startswith("viewer: http://localhost:"), proc.stderr.read() if proc.poll() is not None else line
+        url = line.split()[1]
+        title0, welcome = shoot(f"http://localhost:{web}/", lambda png: grey(png).std() > 12.0, timeout_s=90)
+        title, png = shoot(url, lambda png: grey(png).std() > 12.0 and differs(png, welcome), timeout_s=180)
+    finally:
+        proc.terminate()
+        proc.wait(timeout=30)
+    (tmp_path / "viewer.png").write_bytes(png)
+    assert title0 == title == "Rerun Viewer"
+    assert grey(png).std() > 12.0 and differs(png, welcome)

@@ -6,7 +6,9 @@
   rocket-twin fly      [--config FILE] [--mode lockstep|monolithic] [--no-sensors]  fly in one process (no DDS)
   rocket-twin validate [--config FILE]                                   check a mission file
   rocket-twin summary  FILE.mcap                                         summary of a recorded run
-  rocket-twin replay   FILE.mcap [--rate R]                              republish a recorded run (R x sim time, 0 = fast)
+  rocket-twin view     FILE.mcap [--out FILE.rrd] [--open] [--serve [--web-port P] [--grpc-port P]]  Rerun views
+  rocket-twin replay   FILE.mcap [--rate R] [--start S] [--end S] [--loop N] [--topics T..] [--exclude T..]
+                       [--lockstep] [--remap FROM:=TO] [--wait-for N]    republish a recorded run (R x sim time, 0 = acked)
   rocket-twin aero     [--config FILE] [--out DIR] [--save-db FILE]      the aero database's figure set (PNG), or save it
   rocket-twin structure [--config FILE] [--out DIR] [--no-flights]      modes, SVD basis, model updating, nose deflection
   rocket-twin navigation [--config FILE] [--mcap FILE] [--out DIR]      EKF and dead reckoning against the truth
@@ -106,10 +108,67 @@ def _number(kind, ok, accepted):
 
 _positive_int = _number(int, lambda v: v >= 1, "an integer >= 1")
 _non_negative_int = _number(int, lambda v: v >= 0, "an integer >= 0 (--workers 0: in this process, no Dask)")
+_count = _number(int, lambda v: v >= 0, "an integer >= 0")
+_non_negative_float = _number(float, lambda v: v >= 0.0 and v < float("inf"), "a finite number >= 0")
 _positive_float = _number(float, lambda v: 0.0 < v <= 1000.0, "a number in (0, 1000], e.g. 1 for the wall clock")
 _domain_id = _number(int, lambda v: 0 <= v <= 232, "an integer 0-232 (a ROS domain id)")
 _rt_priority = _number(int, lambda v: 1 <= v <= 99, "a SCHED_FIFO priority, an integer 1-99")
 _fraction = _number(float, lambda v: 0.0 < v < 1.0, "a number in (0, 1), e.g. 0.001")
+
+
+def _view(args, cfg_path) -> int:
+    from rocket_core.config import ConfigError, load_config
+    from .replay import ReplayError, check_recording
+    from .view import mcap_to_rrd, serve
+    if not args.mcap.is_file():
+        print(f"view: {args.mcap}: file not found", file=sys.stderr)
+        return 2
+    try:
+        cfg = load_config(cfg_path)
+        check_recording(args.mcap)
+    except (ConfigError, ReplayError) as exc:
+        print(f"view: {exc}", file=sys.stderr)
+        return 2
+    if args.serve:
+        serve(args.mcap, cfg, args.web_port, args.grpc_port, open_browser=not args.no_browser,
+              ready=lambda line: print(line, flush=True))
+        return 0
+    out = args.out or args.mcap.with_suffix(".rrd")
+    mcap_to_rrd(args.mcap, out, cfg)
+    print(f"wrote {out}")
+    if args.open:
+        import subprocess
+        subprocess.run([sys.executable, "-m", "rerun", str(out)])
+    return 0
+
+
+def _replay(args) -> int:
+    from .replay import ReplayError, ReplayOptions, replay
+    if not args.mcap.is_file():
+        print(f"replay: {args.mcap}: file not found", file=sys.stderr)
+        return 2
+    remap = {}
+    for item in args.remap:
+        src, sep, dst = item.partition(":=")
+        if not sep or not src.startswith("/") or not dst.startswith("/"):
+            print(f"replay: --remap {item!r}: accepted FROM:=TO with absolute topic names, e.g. /imu/data:=/imu",
+                  file=sys.stderr)
+            return 2
+        remap[src] = dst
+    if args.start is not None and args.end is not None and args.end < args.start:
+        print(f"replay: --end {args.end} is before --start {args.start}", file=sys.stderr)
+        return 2
+    opts = ReplayOptions(rate=args.rate, start_s=args.start, end_s=args.end, loop=args.loop, topics=tuple(args.topics),
+                         exclude=tuple(args.exclude), lockstep=args.lockstep, remap=remap, wait_for=args.wait_for)
+    try:
+        res = replay(args.mcap, opts)
+    except ReplayError as exc:
+        print(f"replay: {exc}", file=sys.stderr)
+        return 2
+    if res.note:
+        print(f"replay: {args.mcap}: {res.note}", file=sys.stderr)
+    print(f"replayed {res.published} messages on {len(res.per_topic)} topics from {args.mcap}")
+    return 1 if res.note else 0
 
 
 def _monte_carlo(cfg, args, models) -> int:
@@ -192,9 +251,28 @@ def main(argv=None) -> int:
     p.add_argument("--config", type=Path, default=None)
     p.add_argument("--mcap", type=Path, default=None, help="evaluate a recorded run instead of flying one live")
     p.add_argument("--out", type=Path, default=Path("docs/figures/navigation"))
+    p = sub.add_parser("view", help="a recording in Rerun: write FILE.rrd, open it, or serve it to a browser")
+    p.add_argument("mcap", type=Path)
+    p.add_argument("--config", type=Path, default=None, help="the run's mission YAML (default: the Ad Astra II)")
+    p.add_argument("--out", type=Path, default=None, help="the .rrd file (default: beside the MCAP)")
+    p.add_argument("--open", action="store_true", help="open the .rrd in the Rerun viewer (needs a display)")
+    p.add_argument("--serve", action="store_true", help="serve it to a browser with Rerun's web viewer")
+    p.add_argument("--web-port", type=_positive_int, default=9090)
+    p.add_argument("--grpc-port", type=_positive_int, default=9876)
+    p.add_argument("--no-browser", action="store_true", help="with --serve: do not open a browser")
     p = sub.add_parser("replay")
     p.add_argument("mcap", type=Path)
-    p.add_argument("--rate", type=float, default=1.0, help="multiple of recorded sim time; 0 = as fast as possible")
+    p.add_argument("--rate", type=_non_negative_float, default=1.0,
+                   help="multiple of recorded sim time; 0 = as fast as the reliable subscribers acknowledge")
+    p.add_argument("--start", type=_non_negative_float, default=None, metavar="S", help="from sim time S [s]")
+    p.add_argument("--end", type=_non_negative_float, default=None, metavar="S", help="to sim time S [s]")
+    p.add_argument("--loop", type=_positive_int, default=1, metavar="N", help="play the window N times")
+    p.add_argument("--topics", nargs="+", default=(), metavar="T", help="only these topics")
+    p.add_argument("--exclude", nargs="+", default=(), metavar="T", help="leave these topics out")
+    p.add_argument("--lockstep", action="store_true", help="also the graph's own /lockstep/* topics")
+    p.add_argument("--remap", action="append", default=[], metavar="FROM:=TO", help="publish FROM under TO")
+    p.add_argument("--wait-for", type=_count, default=1, metavar="N",
+                   help="start once N subscriber nodes are matched (at most 10 s; default 1; 0: at once)")
     args = ap.parse_args(argv)
 
     from rocket_core.config import ConfigError, load_config
@@ -212,15 +290,9 @@ def main(argv=None) -> int:
         from .launcher import main_run
         return main_run(cfg_path, args.name, args.runs_dir, args.domain_id)
     if args.cmd == "replay":
-        from .replay import replay
-        if not args.mcap.is_file():
-            print(f"replay: {args.mcap}: file not found", file=sys.stderr)
-            return 2
-        if args.rate < 0:
-            print(f"replay: --rate {args.rate}: must be >= 0 (0 = as fast as possible)", file=sys.stderr)
-            return 2
-        print(f"replayed {replay(args.mcap, args.rate)} messages from {args.mcap}")
-        return 0
+        return _replay(args)
+    if args.cmd == "view":
+        return _view(args, cfg_path)
     if args.cmd == "summary":
         from .flight_from_mcap import flight_from_mcap
         if not args.mcap.is_file():
