@@ -1,6 +1,8 @@
 """A config that cannot be flown is refused before any node starts, naming field, value and range."""
+import re
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 import yaml
@@ -119,3 +121,94 @@ def test_the_run_domain_comes_from_the_option_then_ros_domain_id_and_bad_values_
     for bad in ("abc", "233", "-1", "4.5"):
         with pytest.raises(ConfigError, match=f"ROS_DOMAIN_ID '{bad}': accepted an integer 0-232"):
             resolve_domain(None, {"ROS_DOMAIN_ID": bad})
+
+
+def test_set_descends_into_lists_by_index_and_refuses_fields_inside_values(tmp_path, default_config_path):
+    """--set vehicle.components.3.mass_kg=... sets the fourth component's mass; descending into a scalar or
+    past a list's end is refused naming the field and what is accepted (it was a TypeError / AttributeError
+    traceback)."""
+    from rocket_core.config_tools import OverrideError, derived_config
+    base = yaml.safe_load(default_config_path.read_text())
+    out = derived_config(default_config_path, tmp_path / "c.yaml", {"vehicle.components.3.mass_kg": 1.25})
+    got = yaml.safe_load(out.read_text())["vehicle"]["components"]
+    assert got[3]["mass_kg"] == 1.25 and got[2] == base["vehicle"]["components"][2]
+    n = len(base["vehicle"]["components"])
+    for key, says in (("mission.name.x", "mission.name is a value ('ad_astra_ii_nominal'), not a section"),
+                      ("vehicle.components.99.mass_kg", f"vehicle.components is a list of {n}; accepted an index 0-{n - 1}"),
+                      ("vehicle.components.first.mass_kg", "got 'first'")):
+        with pytest.raises(OverrideError, match=re.escape(says)):
+            derived_config(default_config_path, tmp_path / "d.yaml", {key: 1})
+    p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "validate", "--set", "mission.name.x=1"],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2 and "--set mission.name.x: mission.name is a value" in p.stderr
+    assert "Traceback" not in p.stderr
+
+
+def test_a_binary_or_duplicate_keyed_mission_file_is_refused_by_name(tmp_path):
+    """A file that is not text, and a YAML file with a key given twice (PyYAML keeps the second silently),
+    are refused naming the file, the byte or the key and both lines."""
+    garbage = tmp_path / "garbage.yaml"
+    garbage.write_bytes(bytes([0x89, 0xf5, 0x00, 0xff]) * 64)
+    with pytest.raises(ConfigError, match=r"garbage.yaml: not a text file \(byte 0x89 at offset 0"):
+        load_config(garbage)
+    dup = tmp_path / "dup.yaml"
+    dup.write_text("mission:\n  name: a\n  seed: 1\n  name: b\n")
+    with pytest.raises(ConfigError, match=r"key 'name' is given twice in one mapping, at line 2 and at line 4"):
+        load_config(dup)
+    p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "validate", "--config", str(garbage)],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2 and "not a text file" in p.stderr and "Traceback" not in p.stderr
+
+
+MOTORS = Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/motors"
+
+
+def _broken_eng(tmp_path, body: str):
+    p = tmp_path / "m.eng"
+    header = "O3400 98 702 P 9.021 14.35 CTI\n"
+    p.write_bytes(body if isinstance(body, bytes) else (header + body).encode())
+    return p
+
+
+@pytest.mark.parametrize("body,says", [
+    ("0.0 0.0\n1.0 0.0\n2.0 0.0\n", "the thrust is zero at every point; accepted: a curve with thrust > 0"),
+    ("0.0 10.0\n1.0 inf\n2.0 0.0\n", "m.eng:3: time and thrust must be finite numbers, got '1.0 inf'"),
+    ("0.0 10.0\n1.0 nan\n2.0 0.0\n", "m.eng:3: time and thrust must be finite numbers"),
+    (bytes([0xf5, 0x89, 0x00]) * 40, "not a text file (byte 0xf5 at offset 0 is not UTF-8)"),
+])
+def test_a_broken_motor_file_is_refused_naming_file_line_and_value(tmp_path, body, says):
+    from rocket_dynamics.motor import MotorFileError, load_motor
+    with pytest.raises(MotorFileError, match=re.escape(says)):
+        load_motor(_broken_eng(tmp_path, body))
+
+
+@pytest.mark.parametrize("edit,says", [
+    (lambda s: s.replace(' m="', ' x="', 1), "<eng-data> point 1 has no m attribute"),
+    (lambda s: s.replace(' m="', ' m="-', 2).replace(' m="-', ' m="', 1), "propellant mass m must be >= 0"),
+])
+def test_a_broken_rse_mass_column_is_refused(tmp_path, edit, says):
+    from rocket_dynamics.motor import MotorFileError, load_motor
+    rse = tmp_path / "m.rse"
+    rse.write_text(edit((MOTORS / "Cesaroni_O3400-IM.rse").read_text()))
+    with pytest.raises(MotorFileError, match=re.escape(says)):
+        load_motor(MOTORS / "Cesaroni_O3400-IM.eng", rse)
+
+
+def test_a_binary_sounding_and_an_override_with_a_list_of_axes_are_refused(tmp_path, default_config_path):
+    """A radiosonde file of binary garbage and an aero override whose `axes` is a list (not a mapping) are
+    refused naming the file and what is accepted (both were tracebacks)."""
+    snd = tmp_path / "sonde.txt"
+    snd.write_bytes(bytes([0x00, 0xc3, 0x28, 0xff]) * 100)
+    d = base(default_config_path)
+    d["environment"]["sounding_file"] = str(snd)
+    d["environment"]["wind"] = {"model": "sounding"}
+    msg = refuse(d, default_config_path)
+    assert "sonde.txt: not a text file (byte 0xc3 at offset 1 is not UTF-8)" in msg
+    from rocket_aero.database import AeroDatabaseError
+    from rocket_aero.dbfile import load_tables
+    over = tmp_path / "over.yaml"
+    from rocket_aero.dbfile import FORMAT
+    over.write_text(f"format: {FORMAT}\nreference: {{area_m2: 0.03, length_m: 0.2}}\n"
+                    "coefficients:\n  cn:\n    axes: [mach, incidence_deg]\n    data: [[0.4]]\n")
+    with pytest.raises(AeroDatabaseError, match=r"coefficient 'cn': 'axes' is a list; accepted a mapping"):
+        load_tables(over)

@@ -526,3 +526,29 @@ def test_the_web_viewer_shows_the_run_in_a_real_browser(nominal, tmp_path):
     (tmp_path / "viewer.png").write_bytes(png)
     assert title0 == title == "Rerun Viewer"
     assert grey(png).std() > 12.0 and differs(png, welcome)
+
+
+def test_summary_of_a_recording_cut_at_10_50_90_percent_covers_what_it_holds(nominal, tmp_path):
+    """A recording cut short (a killed recorder, a full disk): `rocket-twin summary` prints the summary of the
+    steps it holds, says the file was cut, exits 1; the steps it reports are the states the file holds up to
+    its last complete chunk (counted with the mcap library's own reader after the cut file is recovered), and
+    grow with the share kept."""
+    import re as _re
+    from mcap.reader import make_reader
+    raw = nominal.mcap.read_bytes()
+    steps = []
+    for share in (0.1, 0.5, 0.9):
+        cut = tmp_path / f"cut_{int(share * 100)}.mcap"
+        cut.write_bytes(raw[:int(len(raw) * share)])
+        p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "summary", str(cut)], capture_output=True,
+                           text=True, timeout=120)
+        assert p.returncode == 1 and "is cut short (no MCAP footer)" in p.stderr and "Traceback" not in p.stderr
+        n = int(_re.search(r"\((\d+) steps, t = 0 to", p.stdout).group(1))
+        fixed = tmp_path / f"fixed_{int(share * 100)}.mcap"
+        fixed.write_bytes(cut.read_bytes())
+        mcap_io.recover(fixed)
+        with open(fixed, "rb") as f:
+            held = sum(1 for _, c, _ in make_reader(f).iter_messages(topics=["/rocket/state"]))
+        assert n == held
+        steps.append(n)
+    assert 0 < steps[0] < steps[1] < steps[2] < len(flight_from_mcap(nominal.mcap).t)

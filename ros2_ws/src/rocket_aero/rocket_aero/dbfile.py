@@ -59,6 +59,9 @@ def load_tables(path: str | Path):
         where = f"{src}: coefficient '{name}'"
         if not isinstance(spec, dict) or "axes" not in spec or "data" not in spec:
             raise AeroDatabaseError(f"{where}: needs 'axes' and 'data'")
+        if not isinstance(spec["axes"], dict):
+            raise AeroDatabaseError(f"{where}: 'axes' is a {type(spec['axes']).__name__}; accepted a mapping of axis "
+                                    f"name to its values, e.g. axes: {{mach: [...], incidence_deg: [...]}}")
         axes = {}
         for key, values in spec["axes"].items():
             if key not in FILE_AXES:

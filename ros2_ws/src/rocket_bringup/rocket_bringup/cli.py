@@ -40,7 +40,8 @@ def _derived(cfg_path: Path, sets: list):
     import tempfile
 
     import yaml
-    from rocket_core.config_tools import derived_config
+    from rocket_core.config import ConfigError
+    from rocket_core.config_tools import OverrideError, derived_config
     over = {}
     for item in sets:
         if "=" not in item:
@@ -49,7 +50,14 @@ def _derived(cfg_path: Path, sets: list):
         k, v = item.split("=", 1)
         over[k.strip()] = yaml.safe_load(v)
     out = Path(tempfile.mkdtemp(prefix="rocket-twin-")) / Path(cfg_path).name
-    return derived_config(cfg_path, out, over)
+    try:
+        return derived_config(cfg_path, out, over)
+    except OverrideError as exc:
+        print(f"--set {exc}", file=sys.stderr)
+        return None
+    except ConfigError as exc:
+        print(str(exc), file=sys.stderr)
+        return None
 
 
 def _aero(cfg, args, m) -> int:
@@ -114,6 +122,38 @@ _positive_float = _number(float, lambda v: 0.0 < v <= 1000.0, "a number in (0, 1
 _domain_id = _number(int, lambda v: 0 <= v <= 232, "an integer 0-232 (a ROS domain id)")
 _rt_priority = _number(int, lambda v: 1 <= v <= 99, "a SCHED_FIFO priority, an integer 1-99")
 _fraction = _number(float, lambda v: 0.0 < v < 1.0, "a number in (0, 1), e.g. 0.001")
+
+
+def _summary(path: Path) -> int:
+    """`rocket-twin summary`: a cut file (no footer: a killed recorder) is summarised over what it holds."""
+    import shutil
+    import tempfile
+    from rocket_core.results import format_summary, summarize
+    from . import mcap_io
+    from .flight_from_mcap import flight_from_mcap
+    from .replay import ReplayError, check_recording
+    try:
+        check_recording(path)
+    except ReplayError as exc:
+        print(f"summary: {exc}", file=sys.stderr)
+        return 2
+    note, read = "", path
+    if not mcap_io.is_complete(path):
+        read = Path(tempfile.mkdtemp(prefix="rocket-twin-")) / path.name
+        shutil.copyfile(path, read)
+        n = mcap_io.recover(read)
+        note = f"{path} is cut short (no MCAP footer): this is the summary of the {n} complete messages it holds"
+    try:
+        flight = flight_from_mcap(read)
+        text = format_summary(summarize(flight), f"{path} ({len(flight.t)} steps, t = 0 to {flight.t[-1]:.2f} s)")
+    except Exception as exc:      # noqa: BLE001 - no state messages, or not a run of this twin
+        print(f"summary: {path}: no flight to summarise ({type(exc).__name__}: {exc}); accepted: a recording "
+              f"of rocket-twin run", file=sys.stderr)
+        return 2
+    print(text)
+    if note:
+        print(f"summary: {note}", file=sys.stderr)
+    return 1 if note else 0
 
 
 def _view(args, cfg_path) -> int:
@@ -294,12 +334,10 @@ def main(argv=None) -> int:
     if args.cmd == "view":
         return _view(args, cfg_path)
     if args.cmd == "summary":
-        from .flight_from_mcap import flight_from_mcap
         if not args.mcap.is_file():
             print(f"summary: {args.mcap}: file not found", file=sys.stderr)
             return 2
-        print(format_summary(summarize(flight_from_mcap(args.mcap)), str(args.mcap)))
-        return 0
+        return _summary(args.mcap)
     try:
         cfg = load_config(cfg_path)
     except ConfigError as exc:

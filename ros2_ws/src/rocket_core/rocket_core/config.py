@@ -13,7 +13,7 @@ from typing import List, Literal, Optional
 import yaml
 from pydantic import Field, ValidationError, field_validator, model_validator
 
-from .config_base import ConfigError, _Strict  # noqa: F401  (ConfigError is part of this module's API)
+from .config_base import ConfigError, _Strict, read_text_file  # noqa: F401  (ConfigError is part of this module's API)
 from .config_dispersion import DispersionCfg
 from .config_environment import EnvironmentCfg, GustCfg, Mil310Cfg, TurbulenceCfg, WindCfg  # noqa: F401
 from .config_sensors import SensorsCfg
@@ -412,13 +412,38 @@ def load_config(path: str | Path) -> MissionConfig:
     return config_from_dict(data, source=str(path), base_dir=str(path.resolve().parent))
 
 
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """yaml's safe loader, refusing a key given twice in one mapping (PyYAML keeps the last silently)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            try:
+                first = seen.get(key)
+            except TypeError:                 # an unhashable key: yaml's own error follows
+                continue
+            if first is not None:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"key {key!r} is given twice in one mapping, at line {first + 1} and at line "
+                                f"{key_node.start_mark.line + 1} (the second would silently win); keep one",
+                    key_node.start_mark)
+            seen[key] = key_node.start_mark.line
+        return super().construct_mapping(node, deep=deep)
+
+
 def read_yaml(path: Path, error=ConfigError, label: str = ""):
-    """The parsed YAML document of `path`, or `error` saying the file is missing or not YAML."""
+    """The parsed YAML document of `path`, or `error` saying the file is missing, not text, not YAML or
+    holds a key twice."""
     path = Path(path)
     if not path.is_file():
         raise error(f"{label}{path}: file not found")
     try:
-        return yaml.safe_load(path.read_text())
+        text = read_text_file(path, error, "a YAML file")
+    except error as exc:
+        raise error(f"{label}{exc}") from None
+    try:
+        return yaml.load(text, Loader=_UniqueKeyLoader)
     except yaml.YAMLError as exc:
         raise error(f"{label}{path}: not valid YAML: {exc}") from None
 

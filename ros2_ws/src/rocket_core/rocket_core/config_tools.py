@@ -7,11 +7,32 @@ from pathlib import Path
 import yaml
 
 
+class OverrideError(ValueError):
+    """A dotted override that does not fit the config's shape (named, with what is accepted)."""
+
+
+def _step(node, key: str, dotted: str, done: str, create: bool):
+    """The child `key` of a mapping (created when missing and `create`) or of a list (an index)."""
+    if isinstance(node, list):
+        if not key.lstrip("-").isdigit() or not -len(node) <= int(key) < len(node):
+            raise OverrideError(f"{dotted}: {done or 'the config'} is a list of {len(node)}; accepted an index "
+                                f"0-{len(node) - 1} after it, got {key!r}")
+        return int(key)
+    if isinstance(node, dict):
+        if create:
+            node.setdefault(key, {})
+        return key
+    raise OverrideError(f"{dotted}: {done} is a value ({node!r}), not a section; there is no field {key!r} inside it")
+
+
 def _set(d: dict, dotted: str, value):
+    """Set a dotted field (list items by index: vehicle.components.3.mass_kg) in a parsed config."""
     keys = dotted.split(".")
+    node, done = d, ""
     for k in keys[:-1]:
-        d = d.setdefault(k, {})
-    d[keys[-1]] = value
+        node = node[_step(node, k, dotted, done, create=True)]
+        done = f"{done}.{k}" if done else k
+    node[_step(node, keys[-1], dotted, done, create=False)] = value
 
 
 # every config field that names a file (dotted path; a list of files ends in '[]')
@@ -40,8 +61,9 @@ def _absolute(data: dict, base: Path):
 
 def derived_config(source: str | Path, out: str | Path, overrides: dict | None = None) -> Path:
     """Write `out` = `source` with dotted-key overrides; relative file names made absolute."""
+    from .config import read_yaml
     source = Path(source).resolve()
-    data = copy.deepcopy(yaml.safe_load(source.read_text()))
+    data = copy.deepcopy(read_yaml(source, label="mission config "))
     _absolute(data, source.parent)
     for k, v in (overrides or {}).items():
         _set(data, k, v)

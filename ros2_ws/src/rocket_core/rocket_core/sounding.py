@@ -21,6 +21,8 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
+from .config_base import read_text_file
+
 KNOT = 0.514444
 KNOWN = {"PRES", "HGHT", "TEMP", "DWPT", "RELH", "MIXR", "DRCT", "SKNT", "SPED", "THTA", "THTE", "THTV"}
 LIMITS = {"HGHT": (-500.0, 60000.0), "DRCT": (0.0, 360.0), "SKNT": (0.0, 400.0), "SPED": (0.0, 200.0),
@@ -59,7 +61,8 @@ def read_sounding(path: str | Path, site_altitude_m: float = 0.0) -> Sounding:
         raise SoundingError(f"{path}: sounding file not found")
     cols = None
     rows = []
-    for lineno, raw in enumerate(path.read_text().splitlines(), start=1):
+    for lineno, raw in enumerate(read_text_file(path, SoundingError, "a radiosonde sounding text file "
+                                                "(University of Wyoming TEXT:LIST columns)").splitlines(), start=1):
         line = raw.strip()
         if not line or line.startswith("#") or set(line) <= {"-", " "}:
             continue

@@ -6,10 +6,13 @@ burnt impulse fraction (the usual RASP assumption).
 """
 from __future__ import annotations
 
+import math
+
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
+from rocket_core.config_base import read_text_file
 from rocket_core.interp import interp_hold, interp_or_zero
 
 
@@ -59,7 +62,8 @@ def read_eng(path: str | Path) -> tuple:
     path = Path(path)
     header = None
     times, thrusts = [], []
-    for lineno, raw in enumerate(path.read_text().splitlines(), start=1):
+    text = read_text_file(path, MotorFileError, "a RASP .eng text file")
+    for lineno, raw in enumerate(text.splitlines(), start=1):
         line = raw.split(";")[0].strip()
         if not line:
             continue
@@ -79,6 +83,8 @@ def read_eng(path: str | Path) -> tuple:
             t, f = float(parts[0]), float(parts[1])
         except ValueError:
             raise MotorFileError(f"{path}:{lineno}: time and thrust must be numbers, got {raw!r}") from None
+        if not (math.isfinite(t) and math.isfinite(f)):
+            raise MotorFileError(f"{path}:{lineno}: time and thrust must be finite numbers, got {raw!r}")
         if times and t <= times[-1]:
             raise MotorFileError(f"{path}:{lineno}: time {t} does not increase (previous {times[-1]})")
         if f < 0:
@@ -90,6 +96,8 @@ def read_eng(path: str | Path) -> tuple:
     if times[0] > 0:
         times.insert(0, 0.0)
         thrusts.insert(0, 0.0)
+    if max(thrusts) <= 0.0:
+        raise MotorFileError(f"{path}: the thrust is zero at every point; accepted: a curve with thrust > 0")
     name, prop_kg, total_kg = header
     if not (0 < prop_kg < total_kg):
         raise MotorFileError(f"{path}: header masses must satisfy 0 < propellant ({prop_kg}) < total ({total_kg}) kg")
@@ -106,8 +114,20 @@ def read_rse_propellant(path: str | Path) -> tuple:
     pts = root.findall(".//eng-data")
     if len(pts) < 2:
         raise MotorFileError(f"{path}: fewer than 2 <eng-data> points")
-    times = tuple(float(p.get("t")) for p in pts)
-    mass = tuple(float(p.get("m")) / 1000.0 for p in pts)
+    missing = [i for i, p in enumerate(pts) if p.get("t") is None or p.get("m") is None]
+    if missing:
+        raise MotorFileError(f"{path}: <eng-data> point {missing[0] + 1} has no "
+                             f"{'t' if pts[missing[0]].get('t') is None else 'm'} attribute; accepted: t (s) and m "
+                             f"(propellant mass, g) on every point")
+    try:
+        times = tuple(float(p.get("t")) for p in pts)
+        mass = tuple(float(p.get("m")) / 1000.0 for p in pts)
+    except ValueError as exc:
+        raise MotorFileError(f"{path}: <eng-data> t and m must be numbers ({exc})") from None
+    if not all(math.isfinite(v) for v in times + mass):
+        raise MotorFileError(f"{path}: <eng-data> t and m must be finite numbers")
+    if any(v < 0.0 for v in mass):
+        raise MotorFileError(f"{path}: <eng-data> propellant mass m must be >= 0, got {min(mass) * 1000.0:g} g")
     if any(b <= a for a, b in zip(times, times[1:])):
         raise MotorFileError(f"{path}: <eng-data> times must increase")
     return times, mass
