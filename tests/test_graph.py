@@ -530,9 +530,9 @@ def test_the_web_viewer_shows_the_run_in_a_real_browser(nominal, tmp_path):
 
 def test_summary_of_a_recording_cut_at_10_50_90_percent_covers_what_it_holds(nominal, tmp_path):
     """A recording cut short (a killed recorder, a full disk): `rocket-twin summary` prints the summary of the
-    steps it holds, says the file was cut, exits 1; the steps it reports are the states the file holds up to
-    its last complete chunk (counted with the mcap library's own reader after the cut file is recovered), and
-    grow with the share kept."""
+    steps it holds, says the file was cut, exits 1; the steps it reports are those whose state and aero loads
+    the file holds up to its last complete chunk (a flight row needs both; counted by log time with the mcap
+    library's own reader after the cut file is recovered), and grow with the share kept."""
     import re as _re
     from mcap.reader import make_reader
     raw = nominal.mcap.read_bytes()
@@ -547,8 +547,11 @@ def test_summary_of_a_recording_cut_at_10_50_90_percent_covers_what_it_holds(nom
         fixed = tmp_path / f"fixed_{int(share * 100)}.mcap"
         fixed.write_bytes(cut.read_bytes())
         mcap_io.recover(fixed)
+        times = {"/rocket/state": set(), "/rocket/aero_loads": set()}
         with open(fixed, "rb") as f:
-            held = sum(1 for _, c, _ in make_reader(f).iter_messages(topics=["/rocket/state"]))
-        assert n == held
+            for _, c, m in make_reader(f).iter_messages(topics=list(times)):
+                times[c.topic].add(m.log_time)
+        held = len(times["/rocket/state"] & times["/rocket/aero_loads"])
+        assert n == held and abs(len(times["/rocket/state"]) - held) <= 2
         steps.append(n)
     assert 0 < steps[0] < steps[1] < steps[2] < len(flight_from_mcap(nominal.mcap).t)
