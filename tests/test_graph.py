@@ -492,8 +492,8 @@ def test_view_writes_an_rrd_that_rerun_reads_back(nominal, tmp_path):
 
 
 def test_the_web_viewer_shows_the_run_in_a_real_browser(nominal, tmp_path):
-    """`rocket-twin view --serve` (rerun-sdk's gRPC server and web viewer) opened in headless Chromium: the
-    page is Rerun's viewer and, once the run has streamed in, not blank (grey-level spread) and not the
+    """`rocket-twin view --serve` (rerun-sdk's gRPC server and web viewer) of the nominal run's first 20 s,
+    opened in headless Chromium: the page is Rerun's viewer and, once the run has streamed in, not blank (grey-level spread) and not the
     viewer's empty welcome screen (taken first, from the same server without the data URL: over 1 % of the
     pixels differ from it by more than 40 grey levels)."""
     import io
@@ -510,8 +510,22 @@ def test_the_web_viewer_shows_the_run_in_a_real_browser(nominal, tmp_path):
     def differs(png, ref):
         a, b = grey(png), grey(ref)
         return a.shape == b.shape and (np.abs(a - b) > 40).mean() > 0.01
+    # the first 20 s of the nominal run (rail, boost, coast): what the browser draws, in a fraction of the time
+    from mcap.reader import make_reader
+    from mcap.writer import Writer
+    short = tmp_path / "first_20_s.mcap"
+    with open(nominal.mcap, "rb") as f, open(short, "wb") as g:
+        w = Writer(g)
+        w.start(profile="ros2", library="test")
+        ids = {}
+        for schema, channel, message in make_reader(f).iter_messages(end_time=20_000_000_000):
+            if channel.id not in ids:
+                sid = w.register_schema(schema.name, schema.encoding, schema.data)
+                ids[channel.id] = w.register_channel(channel.topic, channel.message_encoding, sid, channel.metadata)
+            w.add_message(ids[channel.id], message.log_time, message.data, message.publish_time)
+        w.finish()
     web, grpc = free_port(), free_port()
-    proc = subprocess.Popen([sys.executable, "-m", "rocket_bringup.cli", "view", str(nominal.mcap), "--serve",
+    proc = subprocess.Popen([sys.executable, "-m", "rocket_bringup.cli", "view", str(short), "--serve",
                              "--no-browser", "--web-port", str(web), "--grpc-port", str(grpc)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
