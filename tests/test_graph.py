@@ -394,12 +394,16 @@ def test_a_plain_rclpy_subscriber_reads_every_topic_of_a_live_run(tmp_path):
     assert len(recorded["/rocket/state"]) == 201
     # the graph does not wait for a subscriber that is not a participant: it gets what is published
     # once it is matched (here from within the first steps), then every message, none lost
+    # (each topic is matched on its own: from its first message on, nothing is lost)
     first = got["stamps"]["/rocket/state"][0]
     assert first <= 10 * 10_000_000
     for topic, st in recorded.items():
         if topic == "/lockstep/recorder_ack":
             st = st + [0]                     # 'recorder:closed', sent once the file is closed
-        assert sorted(got["stamps"][topic]) == sorted(s for s in st if s >= first or topic in LATCHED), topic
+        heard = sorted(got["stamps"][topic])
+        since = heard[0] if heard and topic not in LATCHED else 0
+        assert since <= 50 * 10_000_000, topic                           # matched within the first 0.5 s
+        assert heard == sorted(s for s in st if s >= since or topic in LATCHED), topic
     steps = len(recorded["/rocket/state"])
     seen = got["seen"]
     assert seen["/rocket/state"]["step"] == steps - 1 and seen["/rocket/state"]["frame_id"] == "ecef"
@@ -414,7 +418,7 @@ def test_a_plain_rclpy_subscriber_reads_every_topic_of_a_live_run(tmp_path):
     static = {(r[0], r[1]): r[2:] for r in poses["static"]}
     assert static == {("map", "odom"): identity, ("map", "nav/odom"): identity, ("base_link", "gnss_link"): identity,
                       ("base_link", "baro_link"): identity, ("base_link", "mag_link"): identity}
-    assert len(poses["tf"]) == len([s for s in recorded["/tf"] if s >= first])
+    assert len(poses["tf"]) == len([s for s in recorded["/tf"] if s >= min(got["stamps"]["/tf"])])
     nav_frames = 0
     for stamp, rows in poses["tf"].items():
         tree = {(r[0], r[1]): r[2:] for r in rows}

@@ -22,7 +22,7 @@ from rocket_msgs.msg import RunStatus, StepAck
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import EXIT_OK, load_node_config, msg_class, spin_node, steady_timer
 from rocket_core.ros.qos import profile, qos_yaml
-from rocket_core.schedule import TOPICS, acknowledges, outputs_of, publish_delays_s
+from rocket_core.schedule import ACK_EVERY, TOPICS, acknowledges, outputs_of, publish_delays_s
 
 from .mcap_io import BagWriter, stamp_ns
 
@@ -39,6 +39,7 @@ class RecorderNode(Node):
         self.bag = BagWriter(Path(run_dir), self.cfg.mission.name, self.cfg.recorder.chunk_size_bytes)
         self.bag.custom_data["ros_domain_id"] = os.environ.get("ROS_DOMAIN_ID", "0")
         self.last_step = {}
+        self.sensor_acked = -1         # the last sensor acknowledgement written (the drain waits for the final one)
         delays = publish_delays_s(self.cfg)
         for key, topic in TOPICS.items():
             qos = profile(topic.qos)
@@ -64,6 +65,8 @@ class RecorderNode(Node):
                 step = cv.STATE.decode(data)[cv.STEP]
                 if acknowledges(step):
                     self.ack_pub.publish(cv.ack_to_cdr(step, stamp_ns(data) * 1e-9, "recorder"))
+            elif key == "sensor_ack":
+                self.sensor_acked = max(self.sensor_acked, cv.ack_from_cdr(data)[0])
             elif key == "status":
                 self._on_status(data)
         return cb
@@ -78,7 +81,10 @@ class RecorderNode(Node):
     def _drained(self):
         n = self.final_step + 1
         per_step = [t.name for t in TOPICS.values() if t.per_step]
-        return all(self.bag.counts[name] >= n for name in per_step)
+        # the sensor's acknowledgement of the final step's window reaches dynamics before FINISHED, and
+        # may reach the recorder after it
+        final_ack = (self.final_step // ACK_EVERY) * ACK_EVERY
+        return all(self.bag.counts[name] >= n for name in per_step) and self.sensor_acked >= final_ack
 
     def _tick(self):
         if self.exit_at is not None:
