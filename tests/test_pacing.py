@@ -9,15 +9,21 @@ from rocket_core.pacing import LATE_TOLERANCE_S, Pacer, Progress, parse_progress
 from rocket_core.types import PHASE_FLIGHT, PHASE_LANDED, PHASE_PAD, PHASE_RAIL
 
 
-def test_pacer_holds_each_step_to_its_wall_clock_deadline():
-    """At R = 2 and 10 ms steps, 60 steps take 0.3 s of wall clock; each step goes out at (not before) its
-    deadline t0 + k dt / R, within a coarse 2 ms on a shared machine."""
+def _held(steps: int):
+    """A pacer at R = 2 and 10 ms steps held through `steps` steps: (pacer, each step's release - deadline)."""
     p = Pacer(2.0, 0.01)
     p.wait(0)
     out = []
-    for k in range(1, 61):
+    for k in range(1, steps + 1):
         p.wait(k)
         out.append(time.perf_counter() - p.deadline(k))
+    return p, out
+
+
+def test_pacer_holds_each_step_to_its_wall_clock_deadline():
+    """At R = 2 and 10 ms steps, 60 steps take 0.3 s of wall clock; each step goes out at (not before) its
+    deadline t0 + k dt / R, within a coarse 2 ms on a shared machine."""
+    p, out = _held(60)
     assert min(out) >= 0.0
     assert statistics.median(out) < 0.002
     assert time.perf_counter() - p.t0 == pytest.approx(0.3, abs=0.01)
@@ -68,12 +74,7 @@ def test_the_pacer_spins_less_under_sched_fifo():
     assert Pacer(1.0, 0.01).spin_s == SPIN_S
 
     def paced():
-        p = Pacer(2.0, 0.01)
-        p.wait(0)
-        early = []
-        for k in range(1, 21):
-            p.wait(k)
-            early.append(time.perf_counter() - p.deadline(k))
+        p, early = _held(20)
         return p.spin_s, min(early)
     got = _in_fifo_thread(paced)
     if got is None:

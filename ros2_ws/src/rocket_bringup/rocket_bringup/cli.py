@@ -119,7 +119,7 @@ _non_negative_int = _number(int, lambda v: v >= 0, "an integer >= 0 (--workers 0
 _count = _number(int, lambda v: v >= 0, "an integer >= 0")
 _non_negative_float = _number(float, lambda v: v >= 0.0 and v < float("inf"), "a finite number >= 0")
 _positive_float = _number(float, lambda v: 0.0 < v <= 1000.0, "a number in (0, 1000], e.g. 1 for the wall clock")
-_domain_id = _number(int, lambda v: 0 <= v <= 232, "an integer 0-232 (a ROS domain id)")
+_domain_id = _number(int, lambda v: True, "an integer (the range is checked by launcher.resolve_domain)")
 _rt_priority = _number(int, lambda v: 1 <= v <= 99, "a SCHED_FIFO priority, an integer 1-99")
 _fraction = _number(float, lambda v: 0.0 < v < 1.0, "a number in (0, 1), e.g. 0.001")
 

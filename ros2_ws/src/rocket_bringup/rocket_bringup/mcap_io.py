@@ -150,27 +150,33 @@ class BagWriter:
         (self.dir / "metadata.yaml").write_text(yaml.safe_dump(meta, sort_keys=False))
 
 
+def complete_records(path: Path) -> tuple:
+    """(schemas by id, channels by id, messages, the exception that ended the read or None) of an MCAP file,
+    every complete record up to any damage (a file cut short: a killed writer)."""
+    from mcap.records import Channel, Message, Schema
+    from mcap.stream_reader import StreamReader
+    schemas, channels, messages, cut = {}, {}, [], None
+    with open(path, "rb") as f:
+        try:
+            for rec in StreamReader(f, skip_magic=False).records:
+                if isinstance(rec, Schema):
+                    schemas[rec.id] = rec
+                elif isinstance(rec, Channel):
+                    channels[rec.id] = rec
+                elif isinstance(rec, Message):
+                    messages.append(rec)
+        except Exception as exc:  # noqa: BLE001 - the truncated tail (any record half written)
+            cut = exc
+    return schemas, channels, messages, cut
+
+
 def recover(path: Path) -> int:
     """Rewrite a truncated MCAP file (writer killed) into a valid one; returns messages kept.
 
     Every complete record up to the damage is kept; the incomplete tail is dropped.
     """
-    from mcap.records import Channel, Message, Schema
-    from mcap.stream_reader import StreamReader
-
     path = Path(path)
-    raw = path.read_bytes()
-    schemas, channels, messages = {}, {}, []
-    try:
-        for rec in StreamReader(__import__("io").BytesIO(raw), skip_magic=False).records:
-            if isinstance(rec, Schema):
-                schemas[rec.id] = rec
-            elif isinstance(rec, Channel):
-                channels[rec.id] = rec
-            elif isinstance(rec, Message):
-                messages.append(rec)
-    except Exception:  # the truncated tail: keep what was complete
-        pass
+    schemas, channels, messages, _ = complete_records(path)
     tmp = path.with_suffix(".recovered")
     with open(tmp, "wb") as f:
         w = Writer(f, compression=CompressionType.ZSTD)

@@ -90,23 +90,12 @@ def check_recording(path: Path):
 def read_recording(path: Path):
     """(channels: id -> (topic, type, metadata), messages: [(log_time, channel id, data)] in log-time order,
     note) of the kept topics in the window; a file cut short is read up to its last complete record."""
-    from mcap.records import Channel, Message, Schema
-    from mcap.stream_reader import StreamReader
+    from .mcap_io import complete_records
     check_recording(path)
-    note = ""
-    with open(path, "rb") as f:
-        schemas, channels, messages = {}, {}, []
-        try:
-            for rec in StreamReader(f, skip_magic=False).records:
-                if isinstance(rec, Schema):
-                    schemas[rec.id] = rec
-                elif isinstance(rec, Channel):
-                    channels[rec.id] = rec
-                elif isinstance(rec, Message):
-                    messages.append((rec.log_time, rec.channel_id, rec.data))
-        except Exception as exc:        # noqa: BLE001 - a cut (any record half written): keep what was complete
-            note = (f"the file is cut short ({type(exc).__name__}); replayed what it holds up to its last complete "
-                    f"record: {len(messages)} messages")
+    schemas, channels, records, cut = complete_records(path)
+    messages = [(m.log_time, m.channel_id, m.data) for m in records]
+    note = "" if cut is None else (f"the file is cut short ({type(cut).__name__}); replayed what it holds up to its "
+                                   f"last complete record: {len(messages)} messages")
     out_channels = {}
     for cid, ch in channels.items():
         if ch.message_encoding != "cdr":

@@ -137,9 +137,11 @@ def _series(rr, path, t, values, names):
     rr.send_columns(path, indexes=[rr.TimeColumn(TIMELINE, duration=t)], columns=rr.Scalars.columns(scalars=values))
 
 
-def log_run(d: dict, vehicle_length_m: float, vehicle_radius_m: float):
-    """Log the collected series to the current Rerun recording."""
+def log_run(d: dict, vehicle):
+    """Log the collected series to the current Rerun recording (`vehicle`: the config's vehicle section)."""
     import rerun as rr
+    vehicle_length_m = vehicle.nose.length_m + vehicle.body.length_m + vehicle.boattail.length_m
+    vehicle_radius_m = vehicle.body.diameter_m / 2.0
     rr.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)          # ENU
     rr.log("world/trajectory", rr.LineStrips3D([d["position"]], colors=[[80, 160, 255]], radii=[12.0]), static=True)
     t = d["t"]
@@ -237,8 +239,7 @@ def mcap_to_rrd(mcap_path: Path, rrd_path: Path, cfg) -> Path:
     rec = rr.RecordingStream("rocket_twin", recording_id=Path(mcap_path).stem)
     rec.save(str(rrd_path), default_blueprint=blueprint(d))
     with rec:
-        v = cfg.vehicle
-        log_run(d, v.nose.length_m + v.body.length_m + v.boattail.length_m, v.body.diameter_m / 2.0)
+        log_run(d, cfg.vehicle)
     rec.flush()
     rec.disconnect()
     return Path(rrd_path)
@@ -255,8 +256,7 @@ def serve(mcap_path: Path, cfg, web_port: int = 9090, grpc_port: int = 9876, ope
     rec = rr.RecordingStream("rocket_twin", recording_id=Path(mcap_path).stem)
     with rec:
         url = rr.serve_grpc(grpc_port=grpc_port, default_blueprint=blueprint(d), recording=rec)
-        v = cfg.vehicle
-        log_run(d, v.nose.length_m + v.body.length_m + v.boattail.length_m, v.body.diameter_m / 2.0)
+        log_run(d, cfg.vehicle)
         rr.serve_web_viewer(web_port=web_port, open_browser=open_browser, connect_to=url)
         from urllib.parse import quote
         ready(f"viewer: http://localhost:{web_port}/?url={quote(url, safe='')}  (data: {url}); Ctrl-C to stop")
