@@ -43,9 +43,15 @@ def nominal(tmp_path_factory, default_config_path):
     return res
 
 
-def test_graph_flies_to_touchdown_and_loses_no_message(nominal):
+@pytest.fixture(scope="module")
+def nominal_flight(nominal):
+    """The nominal graph run read back from its MCAP (rosbags), shared by the tests that only read it."""
+    return flight_from_mcap(nominal.mcap)
+
+
+def test_graph_flies_to_touchdown_and_loses_no_message(nominal, nominal_flight):
     msgs = read_all(nominal.mcap)
-    flight = flight_from_mcap(nominal.mcap)
+    flight = nominal_flight
     steps = len(flight.t)
     assert {e.name for e in flight.events} >= {"rail_exit", "burnout", "apogee", "drogue_deploy", "touchdown"}
     for t in TOPICS.values():
@@ -86,9 +92,9 @@ def test_mcap_is_rosbag2_shaped(nominal):
     assert (nominal.run_dir / "metadata.yaml").is_file()
 
 
-def test_graph_equals_in_process_runner(nominal, nominal_inprocess):
+def test_graph_equals_in_process_runner(nominal_flight, nominal_inprocess):
     ref = nominal_inprocess
-    got = flight_from_mcap(nominal.mcap)
+    got = nominal_flight
     assert len(got.t) == len(ref.t)
     for a, b in zip(got.final_state, ref.final_state):
         assert a == pytest.approx(b, rel=1e-9, abs=1e-12)
@@ -470,7 +476,7 @@ def test_no_node_outlives_a_killed_launcher(tmp_path):
     assert _gone_within(cfg, 10.0), f"nodes left: {[pid for pid, _ in node_processes(cfg)]}"
 
 
-def test_view_writes_an_rrd_that_rerun_reads_back(nominal, tmp_path):
+def test_view_writes_an_rrd_that_rerun_reads_back(nominal, nominal_flight, tmp_path):
     """`rocket-twin view` of the nominal recording: the .rrd, read back with Rerun's own reader, holds every
     entity the README names, one vehicle pose per step, and the altitude series whose maximum is the
     apogee that rosbags reads from the same MCAP (flight_from_mcap)."""
@@ -490,7 +496,7 @@ def test_view_writes_an_rrd_that_rerun_reads_back(nominal, tmp_path):
             col = next(c for c in batch.schema.names if c.endswith("Scalars:scalars"))
             altitude += [v[0] for v in batch.column(col).to_pylist()]
     assert {"/" + e for e in ENTITIES} <= set(rows)
-    flight = flight_from_mcap(nominal.mcap)
+    flight = nominal_flight
     assert rows["/world/vehicle"] == len(flight.t)
     assert max(altitude) == pytest.approx(float(np.max(flight.height_agl_m)), abs=1e-9)
 
@@ -546,13 +552,15 @@ def test_the_web_viewer_shows_the_run_in_a_real_browser(nominal, tmp_path):
     assert grey(png).std() > 12.0 and differs(png, welcome)
 
 
-def test_summary_of_a_recording_cut_at_10_50_90_percent_covers_what_it_holds(nominal, tmp_path):
+def test_summary_of_a_recording_cut_at_10_50_90_percent_covers_what_it_holds(nominal, nominal_flight, tmp_path):
     """A recording cut short (a killed recorder, a full disk): `rocket-twin summary` prints the summary of the
     steps it holds, says the file was cut, exits 1; the steps it reports are those whose state and aero loads
     the file holds up to its last complete chunk (a flight row needs both; counted by log time with the mcap
-    library's own reader after the cut file is recovered), and grow with the share kept."""
+    library's own record reader, which reads a cut file up to the damage), and grow with the share kept; the
+    cut file itself is left as it was."""
     import re as _re
-    from mcap.reader import make_reader
+    from mcap.records import Channel, Message
+    from mcap.stream_reader import StreamReader
     raw = nominal.mcap.read_bytes()
     steps = []
     for share in (0.1, 0.5, 0.9):
@@ -561,15 +569,18 @@ def test_summary_of_a_recording_cut_at_10_50_90_percent_covers_what_it_holds(nom
         p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "summary", str(cut)], capture_output=True,
                            text=True, timeout=120)
         assert p.returncode == 1 and "is cut short (no MCAP footer)" in p.stderr and "Traceback" not in p.stderr
+        assert cut.read_bytes() == raw[:int(len(raw) * share)]
         n = int(_re.search(r"\((\d+) steps, t = 0 to", p.stdout).group(1))
-        fixed = tmp_path / f"fixed_{int(share * 100)}.mcap"
-        fixed.write_bytes(cut.read_bytes())
-        mcap_io.recover(fixed)
         times = {"/rocket/state": set(), "/rocket/aero_loads": set()}
-        with open(fixed, "rb") as f:
-            for _, c, m in make_reader(f).iter_messages(topics=list(times)):
-                times[c.topic].add(m.log_time)
+        topic = {}
+        with open(cut, "rb") as f:
+            with pytest.raises(Exception):          # the cut tail: the reader stops there
+                for rec in StreamReader(f).records:
+                    if isinstance(rec, Channel):
+                        topic[rec.id] = rec.topic
+                    elif isinstance(rec, Message) and topic.get(rec.channel_id) in times:
+                        times[topic[rec.channel_id]].add(rec.log_time)
         held = len(times["/rocket/state"] & times["/rocket/aero_loads"])
         assert n == held and abs(len(times["/rocket/state"]) - held) <= 2
         steps.append(n)
-    assert 0 < steps[0] < steps[1] < steps[2] < len(flight_from_mcap(nominal.mcap).t)
+    assert 0 < steps[0] < steps[1] < steps[2] < len(nominal_flight.t)

@@ -126,11 +126,10 @@ _fraction = _number(float, lambda v: 0.0 < v < 1.0, "a number in (0, 1), e.g. 0.
 
 def _summary(path: Path) -> int:
     """`rocket-twin summary`: a cut file (no footer: a killed recorder) is summarised over what it holds."""
-    import shutil
     import tempfile
     from rocket_core.results import format_summary, summarize
     from . import mcap_io
-    from .flight_from_mcap import flight_from_mcap
+    from .flight_from_mcap import TOPICS, flight_from_mcap
     from .replay import ReplayError, check_recording
     try:
         check_recording(path)
@@ -139,9 +138,8 @@ def _summary(path: Path) -> int:
         return 2
     note, read = "", path
     if not mcap_io.is_complete(path):
-        read = Path(tempfile.mkdtemp(prefix="rocket-twin-")) / path.name
-        shutil.copyfile(path, read)
-        n = mcap_io.recover(read)
+        read = Path(tempfile.mkdtemp(prefix="rocket-twin-")) / path.name      # the file itself is left as it is
+        n = mcap_io.recover(path, topics=TOPICS, out=read)                  # what the summary reads
         note = f"{path} is cut short (no MCAP footer): this is the summary of the {n} complete messages it holds"
     try:
         flight = flight_from_mcap(read)

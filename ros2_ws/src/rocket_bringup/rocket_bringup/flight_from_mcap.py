@@ -26,8 +26,9 @@ def flight_from_mcap(path: Path, accel_range: float | None = None):
     states, aeros, events = {}, {}, []
     saturated = 0
     pacing = {}
+    topics = TOPICS if accel_range is not None else tuple(t for t in TOPICS if t != "/imu/data")
     with AnyReader([Path(path)]) as reader:
-        conns = [c for c in reader.connections if c.topic in TOPICS]
+        conns = [c for c in reader.connections if c.topic in topics]    # the IMU only to count saturation
         for conn, _, raw in reader.messages(connections=conns):
             msg = reader.deserialize(raw, conn.msgtype)
             if conn.topic == "/rocket/state":

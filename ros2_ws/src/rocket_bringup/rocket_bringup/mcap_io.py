@@ -170,28 +170,31 @@ def complete_records(path: Path) -> tuple:
     return schemas, channels, messages, cut
 
 
-def recover(path: Path) -> int:
-    """Rewrite a truncated MCAP file (writer killed) into a valid one; returns messages kept.
+def recover(path: Path, topics=None, out: Path | None = None) -> int:
+    """Rewrite a truncated MCAP file (writer killed) into a valid one; returns the complete messages it held.
 
-    Every complete record up to the damage is kept; the incomplete tail is dropped.
+    Every complete record up to the damage is kept; the incomplete tail is dropped. ``topics``: keep only
+    these (all when None); ``out``: write there instead of replacing the file.
     """
     path = Path(path)
     schemas, channels, messages, _ = complete_records(path)
-    tmp = path.with_suffix(".recovered")
+    held = sum(1 for m in messages if m.channel_id in channels)
+    if topics is not None:
+        channels = {k: c for k, c in channels.items() if c.topic in topics}
+    out = Path(out) if out is not None else path
+    tmp = out.with_suffix(".recovered")
     with open(tmp, "wb") as f:
         w = Writer(f, compression=CompressionType.ZSTD)
         w.start(profile=Profile.ROS2, library="rocket-twin recover")
         sid = {k: w.register_schema(s.name, s.encoding, s.data) for k, s in schemas.items()}
         cid = {k: w.register_channel(c.topic, c.message_encoding, sid.get(c.schema_id, 0), c.metadata)
                for k, c in channels.items()}
-        n = 0
         for m in messages:
             if m.channel_id in cid:
                 w.add_message(cid[m.channel_id], m.log_time, m.data, m.publish_time, m.sequence)
-                n += 1
         w.finish()
-    tmp.replace(path)
-    return n
+    tmp.replace(out)
+    return held
 
 
 def is_complete(path: Path) -> bool:

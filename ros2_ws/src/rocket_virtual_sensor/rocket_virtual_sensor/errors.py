@@ -57,23 +57,31 @@ class InertialTriad:
         self.lsb = 2.0 * cfg.range / 2 ** cfg.resolution_bits
         self.saturated = 0                          # samples with at least one axis at the range
 
-    def bias(self, n):
-        """(n, 3) bias of the next n samples (turn-on + Gauss-Markov + random walk)."""
+    def bias(self, n, drive_gm=None, drive_rw=None):
+        """(n, 3) bias of the next n samples (turn-on + Gauss-Markov + random walk); drive_gm, drive_rw:
+        the (n, 3) unit normal draws of the two processes (drawn here, in that order, when not given)."""
         # first-order Gauss-Markov, y_k = x_k + z, z = phi y_k: scipy.signal.lfilter([1], [1, -phi]) with zi,
-        # written out for the few samples of a step (bit-identical; importing scipy.signal costs 1.6 s of the
-        # node's start), lfilter itself for long records
-        drive = self.rng.normal(0.0, 1.0, (n, 3)) * self.drive_gm
+        # written out on floats for the few samples of a step (bit-identical; importing scipy.signal costs
+        # 1.6 s of the node's start), lfilter itself for long records
+        if drive_gm is None:
+            drive_gm = self.rng.normal(0.0, 1.0, (n, 3))
+        if drive_rw is None:
+            drive_rw = self.rng.normal(0.0, 1.0, (n, 3))
+        drive = drive_gm * self.drive_gm
         if n > LFILTER_FROM:
             from scipy.signal import lfilter
             gm, self._gm_zi = lfilter([1.0], [1.0, -self.phi], drive, axis=0, zi=self._gm_zi)
         else:
-            gm = np.empty((n, 3))
-            z = self._gm_zi[0]
-            for k in range(n):
-                gm[k] = drive[k] + z
-                z = self.phi * gm[k]
-            self._gm_zi = z[None, :]
-        rw = self.bias_rw + np.cumsum(self.rng.normal(0.0, 1.0, (n, 3)) * self.drive_rw, axis=0)
+            phi = self.phi
+            zx, zy, zz = self._gm_zi[0].tolist()
+            rows = []
+            for dx, dy, dz in drive.tolist():
+                zx, zy, zz = dx + zx, dy + zy, dz + zz
+                rows.append((zx, zy, zz))
+                zx, zy, zz = phi * zx, phi * zy, phi * zz
+            gm = np.array(rows)
+            self._gm_zi = np.array([[zx, zy, zz]])
+        rw = self.bias_rw + np.cumsum(drive_rw * self.drive_rw, axis=0)
         self.bias_rw = rw[-1]
         return self.bias0 + gm + rw
 
@@ -81,8 +89,10 @@ class InertialTriad:
         """Readings (n, 3) of true values (n, 3); specific_force (n, 3) for the gyro's g-sensitivity."""
         truth = np.atleast_2d(truth)
         n = truth.shape[0]
-        white = self.rng.normal(0.0, 1.0, (n, 3)) * self.sigma_white
-        y = truth @ self.matrix.T + self.bias(n) + white
+        # per call: white noise, Gauss-Markov drive, random-walk drive, n x 3 each, in one draw (the same
+        # numbers as three draws in that order)
+        z = self.rng.normal(0.0, 1.0, (3, n, 3))
+        y = truth @ self.matrix.T + self.bias(n, z[1], z[2]) + z[0] * self.sigma_white
         if specific_force is not None and self.cfg.g_sensitivity > 0:
             y = y + self.cfg.g_sensitivity * np.atleast_2d(specific_force)
         r = self.cfg.range

@@ -174,12 +174,6 @@ class TransformSet:
     transforms: tuple
 
 
-def _cross(a, b):
-    """Row-wise cross product of (n, 3) arrays (numpy's cross is slow for small arrays)."""
-    return np.stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
-                     a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1)
-
-
 def every_steps(rate_hz, dt):
     """Exchange steps per sample of a sensor or output at rate_hz (the config checks it is whole)."""
     return max(1, int(round(1.0 / (rate_hz * dt))))
@@ -275,21 +269,39 @@ class SensorModel:
         prev = self.prev or state
         first = self.prev is None
         n = 1 if first else self.n_imu
-        end = np.arange(1, n + 1) / n
-        mid = (np.arange(n) + 0.5) / n
-        t = state.t - self.dt * (1.0 - end)
-        w0, w1 = np.asarray(prev.omega_body), np.asarray(state.omega_body)
-        f0, f1 = np.asarray(prev.specific_force_body), np.asarray(state.specific_force_body)
-        w = w0 + mid[:, None] * (w1 - w0) if not first else w1[None, :]
-        f = f1 + (mid - 0.5)[:, None] * (f1 - f0) if not first else f1[None, :]
-        if self.imu_station is not None:
-            r0 = np.array((prev.x_cg - self.imu_station, *self.imu_radial))
-            r1 = np.array((state.x_cg - self.imu_station, *self.imu_radial))
-            r = r0 + mid[:, None] * (r1 - r0)
-            wdot = (w1 - w0) / self.dt if not first else np.zeros(3)
-            f = f + _cross(np.broadcast_to(wdot, r.shape), r) + _cross(w, _cross(w, r))
-        flu = np.array([1.0, -1.0, -1.0])
-        return t, f * flu, w * flu
+        dt = self.dt
+        w0, w1 = prev.omega_body, state.omega_body
+        f0, f1 = prev.specific_force_body, state.specific_force_body
+        station = self.imu_station
+        if station is not None:
+            ry, rz = self.imu_radial
+            r0x, r1x = prev.x_cg - station, state.x_cg - station
+        t, f, w = [], [], []
+        for i in range(n):                 # plain floats: a few samples of 3-vectors (numpy costs more here)
+            mid = (i + 0.5) / n
+            t.append(state.t - dt * (1.0 - (i + 1) / n))
+            if first:
+                wx, wy, wz = w1
+                fx, fy, fz = f1
+            else:
+                wx, wy, wz = (w0[0] + mid * (w1[0] - w0[0]), w0[1] + mid * (w1[1] - w0[1]),
+                              w0[2] + mid * (w1[2] - w0[2]))
+                s_ = mid - 0.5
+                fx, fy, fz = f1[0] + s_ * (f1[0] - f0[0]), f1[1] + s_ * (f1[1] - f0[1]), f1[2] + s_ * (f1[2] - f0[2])
+            if station is not None:
+                # at the IMU's station: dw/dt x r + w x (w x r), r from the CG (FRD)
+                rx = r0x + mid * (r1x - r0x)
+                if first:
+                    ax = ay = az = 0.0
+                else:
+                    ax, ay, az = (w1[0] - w0[0]) / dt, (w1[1] - w0[1]) / dt, (w1[2] - w0[2]) / dt
+                cx, cy, cz = wy * rz - wz * ry, wz * rx - wx * rz, wx * ry - wy * rx      # w x r
+                fx += (ay * rz - az * ry) + (wy * cz - wz * cy)
+                fy += (az * rx - ax * rz) + (wz * cx - wx * cz)
+                fz += (ax * ry - ay * rx) + (wx * cy - wy * cx)
+            f.append((fx, -fy, -fz))       # FRD -> FLU
+            w.append((wx, -wy, -wz))
+        return np.array(t), np.array(f), np.array(w)
 
     def imu_samples(self, state):
         t, f, w = self._imu_truth(state)
@@ -297,8 +309,9 @@ class SensorModel:
         gyr, _ = self.gyro.measure(w, specific_force=f)
         va, vg = self.accel.sigma_white ** 2, self.gyro.sigma_white ** 2
         fid = self.imu_cfg.frame_id
-        return tuple(ImuSample(float(t[i]), fid, tuple(gyr[i]), tuple(acc[i]), vg, va, bool(sat[i]))
-                     for i in range(len(t)))
+        # Python floats (tolist): the navigation filters' per-sample arithmetic is plain Python
+        return tuple(ImuSample(ti, fid, tuple(g), tuple(a), vg, va, si)
+                     for ti, g, a, si in zip(t.tolist(), gyr.tolist(), acc.tolist(), sat.tolist()))
 
     # ------------------------------------------------------------------ GNSS
     def _gnss_measure(self, state):

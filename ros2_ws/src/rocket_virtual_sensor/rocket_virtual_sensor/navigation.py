@@ -51,24 +51,82 @@ def skew(v):
 _I3 = np.eye(3)
 
 
-def rotvec_to_dcm(phi):
-    a = math.sqrt(phi[0] * phi[0] + phi[1] * phi[1] + phi[2] * phi[2])
-    if a < 1e-4:                     # series to 3rd order: error below 1e-17 per sample
-        k = skew(phi)
-        return _I3 + k + 0.5 * (k @ k) * (1.0 - a * a / 12.0)
-    k = skew(phi / a)
-    return np.eye(3) + math.sin(a) * k + (1 - math.cos(a)) * (k @ k)
+# The strapdown's per-sample arithmetic (eight samples per exchange step, in the sensor node's loop) is
+# written on Python floats: 3 x 3 matrices as row tuples, as rocket_core.frames does; numpy's per-call
+# cost on 3-vectors is larger than the arithmetic itself.
+
+def rotvec_to_dcm(phi) -> tuple:
+    """The rotation matrix (row tuples) of the rotation vector phi [rad] (Rodrigues):
+    I + A [phi x] + B [phi x]^2, A = sin(a)/a, B = (1 - cos a)/a^2, a = |phi|."""
+    x, y, z = float(phi[0]), float(phi[1]), float(phi[2])
+    a2 = x * x + y * y + z * z
+    if a2 < 1e-8:                    # a < 1e-4: the series to a^4, error below 1e-19
+        A = 1.0 - a2 / 6.0 * (1.0 - a2 / 20.0)
+        B = 0.5 - a2 / 24.0 * (1.0 - a2 / 30.0)
+    else:
+        a = math.sqrt(a2)
+        A = math.sin(a) / a
+        h = math.sin(0.5 * a)
+        B = 2.0 * h * h / a2         # (1 - cos a) / a^2 without the cancellation
+    bxy, bxz, byz = B * x * y, B * x * z, B * y * z
+    return ((1.0 - B * (y * y + z * z), bxy - A * z, bxz + A * y),
+            (bxy + A * z, 1.0 - B * (x * x + z * z), byz - A * x),
+            (bxz - A * y, byz + A * x, 1.0 - B * (x * x + y * y)))
 
 
-def orthonormalize(c):
-    u, _, vt = np.linalg.svd(c)
-    return u @ vt
+def matmul3(a, b) -> tuple:
+    """a b of two 3 x 3 matrices (row tuples)."""
+    (a00, a01, a02), (a10, a11, a12), (a20, a21, a22) = a
+    (b00, b01, b02), (b10, b11, b12), (b20, b21, b22) = b
+    return ((a00 * b00 + a01 * b10 + a02 * b20, a00 * b01 + a01 * b11 + a02 * b21, a00 * b02 + a01 * b12 + a02 * b22),
+            (a10 * b00 + a11 * b10 + a12 * b20, a10 * b01 + a11 * b11 + a12 * b21, a10 * b02 + a11 * b12 + a12 * b22),
+            (a20 * b00 + a21 * b10 + a22 * b20, a20 * b01 + a21 * b11 + a22 * b21, a20 * b02 + a21 * b12 + a22 * b22))
+
+
+def orthonormalize(c) -> tuple:
+    """The rotation nearest a 3 x 3 matrix that is one to rounding or a small drift (its polar factor,
+    what the SVD's U V^T gives): Newton-Schulz steps C <- C (3 I - C^T C) / 2, each squaring the
+    departure from orthogonality, until C^T C is I to 1e-15 (one step for the strapdown's drift).
+    c: row tuples of floats."""
+    for _ in range(8):
+        ct = tuple(zip(*c))
+        m = matmul3(ct, c)
+        e = max(abs(m[0][0] - 1.0), abs(m[1][1] - 1.0), abs(m[2][2] - 1.0), abs(m[0][1]), abs(m[0][2]), abs(m[1][2]))
+        if e > 0.1:
+            raise ValueError(f"orthonormalize: the matrix is {e:.3g} away from a rotation (accepted: a rotation "
+                             "to within 0.1, e.g. an attitude after rounding and drift)")
+        if e < 1e-15:
+            break
+        k = ((1.5 - 0.5 * m[0][0], -0.5 * m[0][1], -0.5 * m[0][2]),
+             (-0.5 * m[1][0], 1.5 - 0.5 * m[1][1], -0.5 * m[1][2]),
+             (-0.5 * m[2][0], -0.5 * m[2][1], 1.5 - 0.5 * m[2][2]))
+        c = matmul3(c, k)
+    return c
 
 
 def sf_jacobian(f):
     """d((S + M) f)/d[s_x, s_y, s_z, m_xy, m_xz, m_yz]: scale factors and symmetric cross-axis terms."""
     fx, fy, fz = f
     return np.array([[fx, 0, 0, fy, fz, 0], [0, fy, 0, fx, 0, fz], [0, 0, fz, 0, fx, fy]], dtype=float)
+
+
+def _inverse_small(s):
+    """The inverse of a symmetric positive-definite 1 x 1, 2 x 2 or 3 x 3 matrix (the innovation
+    covariance) by cofactors: numpy's solve costs more than the arithmetic at this size."""
+    m = s.shape[0]
+    if m == 1:
+        return np.array([[1.0 / s[0, 0]]])
+    if m == 2:
+        a, b, d = float(s[0, 0]), float(s[0, 1]), float(s[1, 1])
+        det = a * d - b * b
+        return np.array([[d, -b], [-b, a]]) / det
+    if m != 3:
+        return np.linalg.inv(s)
+    (a, b, c), (_, d, e), (_, _, f) = s.tolist()
+    A, B, C = d * f - e * e, c * e - b * f, b * e - c * d
+    det = a * A + b * B + c * C
+    D, E, F = a * f - c * c, b * c - a * e, a * d - b * b
+    return np.array([[A, B, C], [B, D, E], [C, E, F]]) / det
 
 
 @dataclass(frozen=True)
@@ -83,37 +141,51 @@ class NavEstimate:
 
 
 class Strapdown:
-    """ECEF strapdown mechanisation of one IMU stream."""
+    """ECEF strapdown mechanisation of one IMU stream.
+
+    The state is kept as Python floats (``_p``, ``_v``: 3-tuples, ``_c``: body -> ECEF, row tuples);
+    ``p``, ``v`` and ``c`` read and set it as numpy arrays for the filter's matrix algebra.
+    """
 
     def __init__(self, earth, p, v, c_be):
         self.earth = earth
-        self.p = np.array(p, dtype=float)
-        self.v = np.array(v, dtype=float)
-        self.c = np.array(c_be, dtype=float)
-        self.w_ie = np.array([0.0, 0.0, earth.omega])      # the configured rate (0: earth.rotation false)
+        self.p, self.v, self.c = p, v, c_be
+        self.omega = float(earth.omega)                      # the configured rate (0: earth.rotation false)
+        self.w_ie = np.array([0.0, 0.0, self.omega])
         self._earth_turn = {}
 
-    def gravity(self, p):
-        g = np.array(self.earth.gravitation(tuple(p)))
-        return g - cross3(self.w_ie, cross3(self.w_ie, p))
+    p = property(lambda self: np.array(self._p), lambda self, x: setattr(self, "_p", tuple(map(float, x))))
+    v = property(lambda self: np.array(self._v), lambda self, x: setattr(self, "_v", tuple(map(float, x))))
+    c = property(lambda self: np.array(self._c),
+                 lambda self, m: setattr(self, "_c", tuple(tuple(map(float, row)) for row in m)))
 
     def propagate(self, f_b, w_b, dt):
-        """One sample: f_b, w_b corrected specific force [m/s^2] and inertial rate [rad/s] in the body.
-        Returns (f in ECEF, acceleration in ECEF)."""
-        c_old = self.c
+        """One sample: f_b, w_b corrected specific force [m/s^2] and inertial rate [rad/s] in the body
+        (3-sequences). Returns the acceleration in ECEF (3-tuple): the specific force through the mean
+        attitude over the sample, J2 gravitation, centrifugal and Coriolis terms (Earth rate about z)."""
+        c0 = self._c
         turn = self._earth_turn.get(dt)
         if turn is None:
-            turn = self._earth_turn[dt] = rotvec_to_dcm(-self.w_ie * dt)
-        self.c = turn @ c_old @ rotvec_to_dcm(w_b * dt)
-        f_e = 0.5 * (c_old + self.c) @ f_b
-        a = f_e + self.gravity(self.p) - 2.0 * cross3(self.w_ie, self.v)
-        v_new = self.v + a * dt
-        self.p = self.p + 0.5 * (self.v + v_new) * dt
-        self.v = v_new
-        return f_e, a
+            turn = self._earth_turn[dt] = rotvec_to_dcm((0.0, 0.0, -self.omega * dt))
+        c1 = self._c = matmul3(turn, matmul3(c0, rotvec_to_dcm((w_b[0] * dt, w_b[1] * dt, w_b[2] * dt))))
+        fx, fy, fz = f_b
+        px, py, pz = self._p
+        vx, vy, vz = self._v
+        gx, gy, gz = self.earth.gravitation(self._p)
+        om = self.omega
+        om2 = om * om
+        ax = 0.5 * ((c0[0][0] + c1[0][0]) * fx + (c0[0][1] + c1[0][1]) * fy + (c0[0][2] + c1[0][2]) * fz) \
+            + gx + om2 * px + 2.0 * om * vy
+        ay = 0.5 * ((c0[1][0] + c1[1][0]) * fx + (c0[1][1] + c1[1][1]) * fy + (c0[1][2] + c1[1][2]) * fz) \
+            + gy + om2 * py - 2.0 * om * vx
+        az = 0.5 * ((c0[2][0] + c1[2][0]) * fx + (c0[2][1] + c1[2][1]) * fy + (c0[2][2] + c1[2][2]) * fz) + gz
+        nx, ny, nz = vx + ax * dt, vy + ay * dt, vz + az * dt
+        self._p = (px + 0.5 * (vx + nx) * dt, py + 0.5 * (vy + ny) * dt, pz + 0.5 * (vz + nz) * dt)
+        self._v = (nx, ny, nz)
+        return (ax, ay, az)
 
     def renormalize(self):
-        self.c = orthonormalize(self.c)
+        self._c = orthonormalize(self._c)
 
 
 class Navigator:
@@ -152,7 +224,7 @@ class Navigator:
         p0, c0 = np.array(pad[0], dtype=float), np.array(pad[1], dtype=float)
         sig_att = math.radians(s.navigation.initial_attitude_sigma_deg)
         err = rng.normal(0.0, sig_att, 3)
-        c_init = rotvec_to_dcm(err) @ c0
+        c_init = np.array(rotvec_to_dcm(err)) @ c0
         self.ekf = Strapdown(earth, p0, np.zeros(3), c_init)
         self.dr = Strapdown(earth, p0, np.zeros(3), c_init.copy())
         self.ba = np.zeros(3)
@@ -169,6 +241,15 @@ class Navigator:
         self.P = P
         # (t, p, v) of the EKF's nominal state over the GNSS latency and a margin
         self.history = deque(maxlen=int(s.gnss.latency_s / dt) + 5)
+        self._history_dp, self._history_dv = np.zeros(3), np.zeros(3)
+        self._i_n = np.eye(self.N)
+        self._f_const = np.zeros((self.N, self.N))
+        self._f_const[0:3, 3:6] = _I3
+        self._f_const[3:6, 3:6] = -2.0 * skew(self.ekf.w_ie)
+        self._f_const[6:9, 6:9] = -skew(self.ekf.w_ie)
+        self._q_rate = np.zeros(self.N)          # process noise per second on P's diagonal
+        self._q_rate[3:6], self._q_rate[6:9], self._q_rate[9:12] = self.q_a, self.q_g, self.q_ba
+        self._q_rate[12:18], self._q_rate[18:21] = self.q_sf, self.q_bg
         self.gnss_var = (s.gnss.horizontal_sigma_m ** 2, s.gnss.vertical_sigma_m ** 2, s.gnss.velocity_sigma_mps ** 2)
         self.baro_cfg = s.baro
         self._baro_table = None
@@ -181,85 +262,97 @@ class Navigator:
         self.a_last = np.zeros(3)
 
     # ------------------------------------------------------------------ prediction
-    def _mechanize(self, sample):
-        """Advance the EKF's nominal state and the dead reckoning by one IMU sample.
+    def _mechanize(self, sample, ba, sm, bg):
+        """Advance the EKF's nominal state and the dead reckoning by one IMU sample (ba, sm, bg: the
+        filter's accelerometer bias, scale and cross-axis terms, gyro bias, as floats).
         Returns (corrected body specific force, axes kept from the accelerometer, model variance)."""
         dt = self.imu_dt
-        f_raw = np.array(sample.linear_acceleration)
-        w_raw = np.array(sample.angular_velocity)
+        f_raw = sample.linear_acceleration
+        w_raw = sample.angular_velocity
         self.dr.propagate(f_raw, w_raw, dt)          # dead reckoning: the raw IMU
-        # the filter: corrected, and model-substituted where saturated
-        f_b = f_raw - self.ba - sf_jacobian(f_raw) @ self.sm
-        keep = np.ones(3)
+        # the filter: corrected (f - b - (S + M) f, sf_jacobian written out), model-substituted where saturated
+        fx, fy, fz = f_raw
+        f_b = [fx - ba[0] - (fx * sm[0] + fy * sm[3] + fz * sm[4]),
+               fy - ba[1] - (fy * sm[1] + fx * sm[3] + fz * sm[5]),
+               fz - ba[2] - (fz * sm[2] + fx * sm[4] + fy * sm[5])]
+        keep = (1.0, 1.0, 1.0)
         q_model = 0.0
-        sat = np.abs(f_raw) >= self.range_a * (1 - 1e-9)
-        if self.model_f is not None and sat.any():
-            speed = float(np.linalg.norm(self.ekf.v))
-            h = frames.ecef_to_geodetic(*self.ekf.p)[2]
-            fx = self.model_f(sample.t, speed, h)
-            f_b[sat] = np.array([fx, 0.0, 0.0])[sat]
-            keep[sat] = 0.0                        # those axes no longer carry the accelerometer's errors
-            q_model = (0.02 * max(abs(fx), 1.0)) ** 2 * dt
+        full = self.range_a * (1 - 1e-9)
+        if self.model_f is not None and (abs(fx) >= full or abs(fy) >= full or abs(fz) >= full):
+            vx, vy, vz = self.ekf._v
+            h = frames.ecef_to_geodetic(*self.ekf._p)[2]
+            f_model = (self.model_f(sample.t, math.sqrt(vx * vx + vy * vy + vz * vz), h), 0.0, 0.0)
+            sat = [abs(x) >= full for x in f_raw]
+            f_b = [f_model[i] if sat[i] else f_b[i] for i in range(3)]
+            keep = tuple(0.0 if sat[i] else 1.0 for i in range(3))    # those axes no longer carry the accelerometer's errors
+            q_model = (0.02 * max(abs(f_model[0]), 1.0)) ** 2 * dt
             self.model_used += 1
-        w_b = w_raw - self.bg
+        w_b = (w_raw[0] - bg[0], w_raw[1] - bg[1], w_raw[2] - bg[2])
         self.w_last = w_b
-        _, self.a_last = self.ekf.propagate(f_b, w_b, dt)
-        self.f_last = float(np.linalg.norm(f_b))
+        self.a_last = self.ekf.propagate(f_b, w_b, dt)
+        self.f_last = math.sqrt(f_b[0] * f_b[0] + f_b[1] * f_b[1] + f_b[2] * f_b[2])
         return f_b, keep, q_model
 
     def _propagate_covariance(self, f_b, keep, q_model, dt):
         """P over one exchange step of length dt, F at the step's mean specific force (first order)."""
         c = self.ekf.c
         f_e = c @ f_b
-        F = np.zeros((self.N, self.N))
-        F[0:3, 3:6] = np.eye(3)
+        F = self._f_const.copy()              # the blocks that do not change: dp/dv, Earth rate
         r = self.ekf.p
-        rn = np.linalg.norm(r)
-        F[3:6, 0:3] = -WGS84_GM / rn ** 3 * (np.eye(3) - 3.0 * np.outer(r, r) / rn ** 2)   # gravity gradient
-        F[3:6, 3:6] = -2.0 * skew(self.ekf.w_ie)
+        rn = math.sqrt(float(r @ r))
+        F[3:6, 0:3] = -WGS84_GM / rn ** 3 * (_I3 - 3.0 * np.outer(r, r) / rn ** 2)   # gravity gradient
         F[3:6, 6:9] = -skew(f_e)
         F[3:6, 9:12] = -c * keep
         F[3:6, 12:18] = -c @ (keep[:, None] * sf_jacobian(f_b))
-        F[6:9, 6:9] = -skew(self.ekf.w_ie)
         F[6:9, 18:21] = -c
-        phi = np.eye(self.N) + F * dt + 0.5 * (F @ F) * dt * dt
-        Q = np.zeros(self.N)
-        Q[3:6] = self.q_a * dt + q_model
-        Q[6:9] = self.q_g * dt
-        Q[9:12] = self.q_ba * dt
-        Q[12:18] = self.q_sf * dt
-        Q[18:21] = self.q_bg * dt
-        self.P = phi @ self.P @ phi.T + np.diag(Q)
+        phi = F * dt
+        phi += 0.5 * dt * (phi @ F)
+        phi += self._i_n
+        q = self._q_rate * dt
+        q[3:6] += q_model
+        P = phi @ self.P @ phi.T
+        P.flat[::self.N + 1] += q
+        self.P = P
 
     # ------------------------------------------------------------------ updates
     def _update(self, y, H, R):
-        S = H @ self.P @ H.T + R
-        K = np.linalg.solve(S, H @ self.P).T
+        """Kalman update with innovation y, H (m x N), R (m x m), m <= 3; P in Joseph form
+        (I - KH) P (I - KH)^T + K R K^T (a congruence: P stays symmetric positive semi-definite where the
+        expanded forms lose it to cancellation when an update shrinks a large variance)."""
+        P = self.P
+        PHt = P @ H.T
+        K = PHt @ _inverse_small(H @ PHt + R)
+        A = self._i_n - K @ H
+        self.P = A @ P @ A.T + K @ R @ K.T
         dx = K @ y
-        I_KH = np.eye(self.N) - K @ H
-        self.P = I_KH @ self.P @ I_KH.T + K @ R @ K.T
         e = self.ekf
         e.p = e.p + dx[0:3]
         e.v = e.v + dx[3:6]
-        # the stored recent past gets the same correction, so a late fix is not counted twice
-        for _, p, v in self.history:
-            p += dx[0:3]
-            v += dx[3:6]
-        e.c = orthonormalize(rotvec_to_dcm(dx[6:9]) @ e.c)
+        # the stored recent past gets the same correction (one offset for all of it, see _past), so a
+        # late fix is not counted twice
+        self._history_dp += dx[0:3]
+        self._history_dv += dx[3:6]
+        e.c = orthonormalize(matmul3(rotvec_to_dcm(dx[6:9]), e._c))
         self.ba = self.ba + dx[9:12]
         self.sm = self.sm + dx[12:18]
         self.bg = self.bg + dx[18:21]
 
+    def _remember(self, t):
+        """Store the EKF's nominal (t, p, v), less the corrections made so far (they are added back on reading)."""
+        self.history.append((t, self.ekf.p - self._history_dp, self.ekf.v - self._history_dv))
+
     def _past(self, t):
-        """(p, v) of the EKF's nominal state at time t (linear between stored steps; the latest if newer)."""
+        """(p, v) of the EKF's nominal state at time t (linear between stored steps, with every correction
+        made since; the latest if newer)."""
         h = self.history
         if not h or t >= h[-1][0]:
             return self.ekf.p, self.ekf.v
+        dp, dv = self._history_dp, self._history_dv
         for (t0, p0, v0), (t1, p1, v1) in zip(list(h)[-2::-1], list(h)[::-1]):
             if t0 <= t <= t1:
                 w = (t - t0) / (t1 - t0) if t1 > t0 else 0.0
-                return p0 + w * (p1 - p0), v0 + w * (v1 - v0)
-        return h[0][1], h[0][2]
+                return p0 + w * (p1 - p0) + dp, v0 + w * (v1 - v0) + dv
+        return h[0][1] + dp, h[0][2] + dv
 
     def _cg(self, t, p, v, c):
         """CG position and velocity from the IMU point's (the lever arm rotates with the body)."""
@@ -337,17 +430,19 @@ class Navigator:
 
     def step(self, k, t, imu, gnss, baro, mag=None):
         if imu:
-            f_sum, keep, q_sum = np.zeros(3), np.ones(3), 0.0
+            f_sum, keep, q_sum = [0.0, 0.0, 0.0], [1.0, 1.0, 1.0], 0.0
+            ba, sm, bg = self.ba.tolist(), self.sm.tolist(), self.bg.tolist()
             for s in imu:
-                f_b, kp, qm = self._mechanize(s)
-                f_sum += f_b
-                keep = np.minimum(keep, kp)
+                f_b, kp, qm = self._mechanize(s, ba, sm, bg)
+                for i in range(3):
+                    f_sum[i] += f_b[i]
+                    keep[i] = min(keep[i], kp[i])
                 q_sum += qm
             self.ekf.renormalize()
             self.dr.renormalize()
-            self._propagate_covariance(f_sum / len(imu), keep, q_sum, self.imu_dt * len(imu))
+            self._propagate_covariance(np.array(f_sum) / len(imu), np.array(keep), q_sum, self.imu_dt * len(imu))
         self.t = t
-        self.history.append((t, self.ekf.p.copy(), self.ekf.v.copy()))
+        self._remember(t)
         if gnss is not None:
             self._gnss(gnss)
         if baro is not None and self.nav.use_baro:
