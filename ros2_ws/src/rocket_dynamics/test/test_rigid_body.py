@@ -13,7 +13,7 @@ ZERO = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
 
 def integrate(y0, t_end, h, earth, mp, applied=lambda *a: ZERO):
     f = lambda t, y: derivative(t, y, earth, lambda t: mp, applied, False, None)  # noqa: E731
-    y, t = tuple(y0), 0.0
+    y = tuple(y0)
     n = int(round(t_end / h))
     for i in range(n):
         y, _ = rk4_step(f, i * h, y, h)
