@@ -88,6 +88,13 @@ class ReplayDynamics:
     def observe(self, s):
         return self.states[s.step]
 
+    def outcome(self, s):
+        return "max_time_s reached" if s.step >= self.last else None
+
+    @staticmethod
+    def failed(outcome) -> bool:
+        return False
+
     def finished(self, s) -> bool:
         return s.step >= self.last
 

@@ -212,3 +212,117 @@ def test_a_binary_sounding_and_an_override_with_a_list_of_axes_are_refused(tmp_p
                     "coefficients:\n  cn:\n    axes: [mach, incidence_deg]\n    data: [[0.4]]\n")
     with pytest.raises(AeroDatabaseError, match=r"coefficient 'cn': 'axes' is a list; accepted a mapping"):
         load_tables(over)
+
+
+def _wind_table(d, altitude):
+    d["environment"]["wind"] = {"model": "table", "altitude_m": altitude, "speed_table_mps": [3.0, 8.0],
+                                "from_direction_table_deg": [270.0, 280.0]}
+
+
+@pytest.mark.parametrize("edit,says", [
+    (lambda d: d["sensors"]["imu"]["accel"].update(range=1e30),
+     "sensors.imu.accel.range = 1e+30: Input should be less than or equal to 100000"),
+    (lambda d: d["sensors"]["imu"]["gyro"].update(bias_turn_on_sigma=1e30),
+     "sensors.imu.gyro.bias_turn_on_sigma = 1e+30: Input should be less than or equal to 1000"),
+    (lambda d: d["sensors"]["imu"]["gyro"].update(bias_instability=100.0),
+     "bias_instability = 100 is larger than the full scale range"),
+    (lambda d: d["sensors"]["imu"]["accel"].update(scale_factor_ppm=[float("nan"), 0.0, 0.0]),
+     "sensors.imu.accel.scale_factor_ppm[0] = nan: Input should be a finite number"),
+    (lambda d: d["sensors"]["imu"]["accel"].update(misalignment_mrad=[0.0, 500.0, 0.0]),
+     "misalignment_mrad = [0.0, 500.0, 0.0]: accepted -100 to 100 per axis"),
+    (lambda d: d["sensors"]["mag"].update(soft_iron=[[float("nan"), 0, 0], [0, 1, 0], [0, 0, 1]]),
+     "sensors.mag.soft_iron[0][0] = nan: Input should be a finite number"),
+    (lambda d: d["sensors"]["mag"].update(hard_iron_t=[0.0, 0.0, 1.0]),
+     "hard_iron_t = [0.0, 0.0, 1.0]: accepted -1e-03 to 1e-03 T per axis".replace("-1e-03 to 1e-03", "-1e-3 to 1e-3")),
+    (lambda d: _wind_table(d, [0.0, float("nan")]),
+     "environment.wind.altitude_m[1] = nan: Input should be a finite number"),
+    (lambda d: d["launch"].update(elevation_deg=float("inf")), "launch.elevation_deg = inf: Input should be a finite number"),
+])
+def test_non_finite_and_absurd_sensor_and_wind_values_are_refused_at_load(default_config_path, edit, says):
+    """What made the sensor or aero node exit mid-start (a 1e30 range or bias, a NaN scale factor or soft-iron
+    entry, a NaN in a wind table) is refused at load, naming the field and what is accepted."""
+    d = base(default_config_path)
+    edit(d)
+    assert says in refuse(d, default_config_path)
+
+
+# ---------------------------------------------------------------------------- physical plausibility
+def _validate(tmp_path, overrides, files=None):
+    from rocket_core.config_tools import derived_config
+    for name, text in (files or {}).items():
+        (tmp_path / name).write_text(text)
+    cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
+                         tmp_path / "m.yaml", overrides)
+    return subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "validate", "--config", str(cfg)],
+                          capture_output=True, text=True, timeout=120)
+
+
+def test_a_vehicle_too_heavy_for_its_motor_is_refused_before_any_node_starts(tmp_path):
+    """The O3400's peak thrust (about 4.4 kN) against a 500 kg payload on an 85 deg rail: thrust / weight along
+    the rail below 1 at every instant of the burn, refused with the ratio and the forces."""
+    p = _validate(tmp_path, {"vehicle.components.3.mass_kg": 500.0})
+    assert p.returncode == 2 and "Traceback" not in p.stderr
+    assert "the motor's thrust never exceeds the weight along the rail" in p.stderr
+    ratio = float(re.search(r"at most ([0-9.]+)", p.stderr).group(1))
+    assert 0.5 < ratio < 1.0          # ~4.4 kN / ((500 + 40) kg * 9.81 * sin 85 deg) = 0.83
+
+
+def test_negative_drag_in_an_override_is_refused_naming_mach_and_power(tmp_path):
+    import math as _m
+    doc = {"format": "", "reference": {"area_m2": _m.pi * 0.131 ** 2 / 4, "length_m": 0.131},
+           "coefficients": {"ca_off": {"axes": {"mach": [0.0, 1.0, 3.0], "incidence_deg": [0.0, 10.0]},
+                                       "data": [[-0.3, -0.2], [-0.4, -0.3], [-0.3, -0.2]]}}}
+    from rocket_aero.dbfile import FORMAT
+    doc["format"] = FORMAT
+    p = _validate(tmp_path, {"aero.override_files": [str(tmp_path / "neg.yaml")]},
+                  {"neg.yaml": yaml.safe_dump(doc, sort_keys=False)})
+    assert p.returncode == 2 and "Traceback" not in p.stderr, p.stderr
+    assert "zero-lift axial force coefficient C_A = -0.3" in p.stderr and "power off" in p.stderr
+
+
+def test_fins_moved_forward_give_a_warning_of_negative_static_margin(tmp_path):
+    """Fins at the nose (root leading edge 0.3 m aft of the tip): the centre of pressure ahead of the CG. The
+    mission is valid physics (it tumbles), so it is flown, with a warning printed and kept in the summary."""
+    p = _validate(tmp_path, {"vehicle.fins.root_leading_edge_from_nose_m": 0.3})
+    assert p.returncode == 0, p.stderr
+    assert "warning: statically unstable at lift-off: static margin -" in p.stderr
+    assert "1 warning(s)" in p.stdout or "2 warning(s)" in p.stdout
+
+
+def test_the_summary_warns_of_a_slow_rail_exit_and_of_a_vehicle_that_never_flew():
+    from types import SimpleNamespace
+    import numpy as np
+    from rocket_core.results import MIN_RAIL_EXIT_SPEED_MPS, format_summary, summarize
+    from rocket_core.types import FlightEvent
+    t = np.linspace(0.0, 10.0, 11)
+    z = np.zeros_like(t)
+
+    def flight(events, h):
+        return SimpleNamespace(t=t, height_agl_m=h, latitude_deg=z, longitude_deg=z, speed_mps=z, mach=z,
+                               dynamic_pressure_pa=z, alpha_rad=z, beta_rad=z, events=events, mach_clamped_steps=0,
+                               imu_saturated_samples=-1, real_time_factor=0.0, late_steps=-1, max_lateness_s=np.nan)
+    s = summarize(flight([], np.full_like(t, 0.4)))
+    assert s.warnings[0].startswith("the vehicle never flew") and "WARNING: the vehicle never flew" in format_summary(s)
+    slow = [FlightEvent("rail_exit", 0.9, 90, MIN_RAIL_EXIT_SPEED_MPS - 3.0, "dynamics", ())]
+    s = summarize(flight(slow, np.linspace(0.0, 300.0, 11)))
+    assert len(s.warnings) == 1 and "rail exit at 12.0 m/s, below the 15 m/s" in s.warnings[0]
+    ok = [FlightEvent("rail_exit", 0.3, 30, 31.0, "dynamics", ())]
+    assert summarize(flight(ok, np.linspace(0.0, 300.0, 11))).warnings == ()
+
+
+def test_a_vehicle_that_never_leaves_the_rail_ends_the_flight_after_the_burn(tmp_path):
+    """A 420 kg payload: thrust above the weight along the rail for part of the burn (so not refused), too
+    little impulse to travel the 6 m rail. The flight ends RAIL_GRACE_S after the burn, not at max_time_s,
+    with an outcome that says so, and the summary says the vehicle never flew."""
+    from rocket_bringup.inprocess import run_inprocess
+    from rocket_core.config_tools import derived_config
+    from rocket_core.results import summarize
+    from rocket_dynamics.model import RAIL_GRACE_S, DynamicsModel
+    cfg = load_config(derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
+                                     tmp_path / "heavy.yaml", {"vehicle.components.3.mass_kg": 420.0}))
+    res = run_inprocess(cfg, sensors=False)
+    burn = 6.322                                     # the O3400 Imax curve's last point (Cesaroni .eng)
+    assert res.t[-1] == pytest.approx(burn + RAIL_GRACE_S, abs=0.011) and res.t[-1] < cfg.mission.max_time_s
+    assert DynamicsModel.failed(res.outcome) and res.outcome.startswith("the vehicle never left the rail")
+    assert "rail_exit" not in {e.name for e in res.events}
+    assert summarize(res).warnings[0].startswith("the vehicle never flew")

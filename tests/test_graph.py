@@ -231,6 +231,11 @@ def test_killing_a_node_stops_the_run_naming_it(tmp_path, victim):
     n_state = len(msgs["/rocket/state"])
     if victim not in ("recorder",):
         assert abs(len(msgs["/rocket/environment"]) - n_state) <= 2
+    else:      # the recovered file is a rosbag2 bag like a closed one: metadata.yaml with the run's domain
+        import yaml
+        info = yaml.safe_load((run_dir / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+        assert info["custom_data"] == {"ros_domain_id": str(domain)}
+        assert info["message_count"] == sum(len(v) for v in msgs.values())
 
 
 def test_hung_node_times_out_naming_node_and_topic(tmp_path):
@@ -250,9 +255,27 @@ def test_hung_node_times_out_naming_node_and_topic(tmp_path):
             pass
     assert time.monotonic() - t0 < KILL_LIMIT_S
     assert proc.returncode not in (0, None)
-    assert "node 'dynamics' exited with code 3" in err
-    assert "/rocket/aero_loads" in err and "from node 'aero'" in err
+    # the headline (the first line of the message) names the silent node and its topic, not dynamics, which
+    # only stopped the run; the log tail below it still shows dynamics' own lines
+    headline = next(line for line in err.splitlines() if "went silent" in line)
+    assert headline.startswith("node 'aero' went silent: lockstep timeout at step")
+    assert "/rocket/aero_loads" in headline and "dynamics stopped the run (exited with code 3)" in headline
     assert_mcap_reads(run_dir / "hung.mcap")
+
+
+def test_a_vehicle_that_never_leaves_the_rail_stops_the_graph_non_zero_saying_why(tmp_path):
+    """A payload so heavy that the thrust lifts the vehicle only briefly (420 kg: refused by no preflight check,
+    since thrust exceeds weight along the rail for part of the burn): the graph ends 2 s after the burn, exits
+    non-zero with a headline saying the vehicle never left the rail, and the recording reads."""
+    cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
+                         tmp_path / "stuck.yaml", {"mission.name": "stuck", "vehicle.components.3.mass_kg": 420.0})
+    p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "run", "--config", str(cfg), "--runs-dir",
+                        str(tmp_path / "runs"), "--domain-id", "199"], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 1 and "Traceback" not in p.stderr
+    assert "run stopped: the vehicle never left the rail: still on it at t = 8.33 s" in p.stderr
+    assert "WARNING: the vehicle never flew" in p.stdout
+    msgs = assert_mcap_reads(tmp_path / "runs" / "stuck" / "stuck.mcap")
+    assert len(msgs["/rocket/state"]) == 834          # steps 0 .. 833: t = 8.33 s, the burn's 6.32 s + 2 s
 
 
 def test_navigation_evaluates_from_the_recorded_run(nominal, tmp_path, default_cfg):

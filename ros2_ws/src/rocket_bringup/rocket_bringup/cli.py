@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 
@@ -349,8 +350,11 @@ def main(argv=None) -> int:
     except ConfigError as exc:
         print(str(exc), file=sys.stderr)
         return 2
+    for w in models.warnings:
+        print(f"warning: {w}", file=sys.stderr)
     if args.cmd == "validate":
-        print(f"{cfg_path}: valid ({cfg.vehicle.name}, {cfg.mission.name})")
+        print(f"{cfg_path}: valid ({cfg.vehicle.name}, {cfg.mission.name})"
+              + (f", {len(models.warnings)} warning(s)" if models.warnings else ""))
         return 0
     if args.cmd == "aero":
         return _aero(cfg, args, models)
@@ -367,12 +371,16 @@ def main(argv=None) -> int:
     from .inprocess import run_inprocess
     res = run_inprocess(cfg, mode=args.mode, models=models, sensors=not args.no_sensors)
     s = summarize(res)
+    s = replace(s, warnings=tuple(models.warnings) + s.warnings)
     out = Path(args.runs_dir or cfg.recorder.output_dir) / (args.name or cfg.mission.name + f"_inprocess_{args.mode}")
     out.mkdir(parents=True, exist_ok=True)
     (out / "summary.json").write_text(s.to_json())
     from .plots import plot_flight
     plot_flight(res, out, cfg.mission.name)
     print(format_summary(s, f"In-process flight ({args.mode}) -> {out / 'summary.json'}"))
+    if models.dynamics.failed(res.outcome):
+        print(f"run stopped: {res.outcome}", file=sys.stderr)
+        return 1
     return 0
 
 

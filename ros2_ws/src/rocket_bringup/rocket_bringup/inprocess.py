@@ -22,7 +22,9 @@ from rocket_virtual_sensor.navigation import build_navigation
 
 
 class Models:
-    """All models of one mission, built once."""
+    """All models of one mission, built once (``warnings``: set by the launcher's preflight)."""
+
+    warnings: tuple = ()
 
     def __init__(self, cfg):
         self.cfg = cfg
@@ -180,7 +182,8 @@ def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | No
             if stage.name == "advance":
                 if m.dynamics.finished(f.s):        # the step at touchdown (or max time) is the last
                     return f.rows.result(final_state=f.s.y, seed=cfg.mission.seed, config_name=cfg.mission.name,
-                                         imu_saturated_samples=m.sensor.accel.saturated if sensors else -1)
+                                         imu_saturated_samples=m.sensor.accel.saturated if sensors else -1,
+                                         outcome=m.dynamics.outcome(f.s))
                 n_before = len(io.values["events"])
             steps[stage.name](io.view(stage))
         carried = io.values["events"][n_before:]      # dynamics' events of the advance go with the next step

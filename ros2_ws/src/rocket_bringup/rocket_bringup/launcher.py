@@ -19,6 +19,7 @@ a few ms on these 2-core machines) do not make steps late.
 from __future__ import annotations
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -115,6 +116,7 @@ class GraphResult:
     failed_node: str = ""
     wall_s: float = 0.0
     domain_id: int = -1
+    warnings: tuple = ()          # the preflight's plausibility warnings (rocket_bringup.plausibility)
 
 
 class Graph:
@@ -198,6 +200,25 @@ def _is_stopped(pid: int) -> bool:
     return stat.rsplit(")", 1)[1].split()[0] in ("T", "t")
 
 
+ABORT_LINE = re.compile(r"run ABORTED at step \d+ \(t = [^)]*\): (.*)$")
+
+
+def abort_reason(dynamics_log: Path):
+    """(reason, silent node names) of the last run abort dynamics logged (the names: the participants a lockstep
+    timeout waited for, else empty), or None."""
+    try:
+        lines = Path(dynamics_log).read_text(errors="replace").splitlines()
+    except OSError:
+        return None
+    for line in reversed(lines):
+        m = ABORT_LINE.search(line)
+        if m:
+            reason = m.group(1)
+            names = re.findall(r"from node '([\w]+)'", reason) if reason.startswith("lockstep timeout") else []
+            return reason, list(dict.fromkeys(names))
+    return None
+
+
 def describe_exit(rc: int) -> str:
     if rc < 0:
         try:
@@ -254,7 +275,8 @@ def check_rt_priority(priority: int):
 def preflight(cfg):
     """Build what the nodes will build from their data files (aero database and overrides,
     motor, sounding, MIL-HDBK-310 tables), so a bad file is refused before any node starts.
-    Returns the models, for callers that fly in process. A paced run's real-time priority is checked."""
+    Returns the models, for callers that fly in process, with ``warnings`` (the physical plausibility's doubts,
+    rocket_bringup.plausibility; an implausible mission is refused). A paced run's real-time priority is checked."""
     if cfg.mission.real_time_priority:
         check_rt_priority(cfg.mission.real_time_priority)
     from rocket_aero.database import AeroDatabaseError
@@ -262,9 +284,12 @@ def preflight(cfg):
     from rocket_core.sounding import SoundingError
     from rocket_dynamics.motor import MotorFileError
     try:
-        return Models(cfg)
+        models = Models(cfg)
     except (AeroDatabaseError, SoundingError, MotorFileError, ValueError) as exc:
         raise ConfigError(f"invalid mission data: {exc}") from None
+    from .plausibility import check
+    models.warnings = tuple(check(cfg, models))     # refuses (ConfigError) what cannot fly
+    return models
 
 
 def run_graph(config_path, name: str | None = None, runs_dir: str | None = None, domain_id: int | None = None,
@@ -279,7 +304,9 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     """
     t0 = time.monotonic()
     cfg = load_config(config_path)      # raises ConfigError before anything starts
-    preflight(cfg)
+    warnings = preflight(cfg).warnings
+    for w in warnings if not quiet else ():
+        print(f"warning: {w}", file=sys.stderr, flush=True)
     name = name or cfg.mission.name
     base = Path(runs_dir) if runs_dir else Path(cfg.recorder.output_dir)
     run_dir = base / name
@@ -318,6 +345,12 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
                 rc = bad[failed]
                 outs = [t.name for t in TOPICS.values() if failed in t.producers]
                 message = f"node '{failed}' {describe_exit(rc)}; its topics {', '.join(outs)} stopped"
+                aborted = abort_reason(graph.log_dir / "dynamics.log") if failed == "dynamics" else None
+                if aborted:     # dynamics ended the run; the headline says why (a timeout: the silent node)
+                    reason, names = aborted
+                    cause = (f"node {' and '.join(repr(n) for n in names)} went silent: " if names else
+                             "run stopped: ")
+                    message = f"{cause}{reason}; dynamics stopped the run ({describe_exit(rc)})"
                 tail = graph.log_tail(failed)
                 if tail:
                     message += f"\n  last lines of {graph.log_dir / (failed + '.log')}:\n{tail}"
@@ -335,9 +368,9 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
         if view is not None:
             view.close()
     if mcap_path.exists() and not mcap_io.is_complete(mcap_path):
-        kept = mcap_io.recover(mcap_path)
+        kept = mcap_io.recover(mcap_path, custom_data={"ros_domain_id": str(domain)})
         message += f"\n  recorder did not close {mcap_path}; recovered {kept} complete messages"
-    return GraphResult(code, run_dir, mcap_path, message, failed, time.monotonic() - t0, domain)
+    return GraphResult(code, run_dir, mcap_path, message, failed, time.monotonic() - t0, domain, warnings)
 
 
 def main_run(config_path, name=None, runs_dir=None, domain_id=None) -> int:
@@ -356,7 +389,8 @@ def main_run(config_path, name=None, runs_dir=None, domain_id=None) -> int:
         except Exception as exc:   # a run stopped before step 0 has nothing to summarise
             print(f"no summary: {exc}", file=sys.stderr)
             return res.code
-        s = replace(summarize(flight), ros_domain_id=res.domain_id)
+        s = summarize(flight)
+        s = replace(s, ros_domain_id=res.domain_id, warnings=tuple(res.warnings) + s.warnings)
         (res.run_dir / "summary.json").write_text(s.to_json())
         from .plots import plot_flight
         plot_flight(flight, res.run_dir, res.run_dir.name)

@@ -81,6 +81,24 @@ def stamp_ns(data: bytes, type_name: str = "") -> int:
     return sec * 1_000_000_000 + nsec
 
 
+def bag_metadata(file_name: str, topics: dict, first_ns: int, last_ns: int, custom_data: dict) -> dict:
+    """rosbag2's metadata (version 9) of one MCAP file: topics maps name -> (type, offered QoS YAML, count)."""
+    total = sum(n for _, _, n in topics.values())
+    return {"rosbag2_bagfile_information": {
+        "version": 9, "storage_identifier": "mcap", "relative_file_paths": [file_name],
+        "duration": {"nanoseconds": last_ns - first_ns},
+        "starting_time": {"nanoseconds_since_epoch": first_ns},
+        "message_count": total,
+        "topics_with_message_count": [
+            {"topic_metadata": {"name": t, "type": ty, "serialization_format": "cdr", "offered_qos_profiles": qos,
+                                "type_description_hash": type_hash(ty)},
+             "message_count": n} for t, (ty, qos, n) in topics.items()],
+        "compression_format": "", "compression_mode": "",
+        "files": [{"path": file_name, "starting_time": {"nanoseconds_since_epoch": first_ns},
+                   "duration": {"nanoseconds": last_ns - first_ns}, "message_count": total}],
+        "custom_data": dict(custom_data), "ros_distro": "jazzy"}}
+
+
 class BagWriter:
     """MCAP writer of a run folder ``<dir>/<name>.mcap`` + ``metadata.yaml``."""
 
@@ -122,21 +140,8 @@ class BagWriter:
         self.last_ns = max(self.last_ns, t)
 
     def metadata(self) -> dict:
-        start = self.first_ns or 0
-        return {"rosbag2_bagfile_information": {
-            "version": 9, "storage_identifier": "mcap", "relative_file_paths": [self.path.name],
-            "duration": {"nanoseconds": self.last_ns - start},
-            "starting_time": {"nanoseconds_since_epoch": start},
-            "message_count": sum(self.counts.values()),
-            "topics_with_message_count": [
-                {"topic_metadata": {"name": t, "type": self._types[t][0], "serialization_format": "cdr",
-                                    "offered_qos_profiles": self._types[t][1],
-                                    "type_description_hash": type_hash(self._types[t][0])},
-                 "message_count": n} for t, n in self.counts.items()],
-            "compression_format": "", "compression_mode": "",
-            "files": [{"path": self.path.name, "starting_time": {"nanoseconds_since_epoch": start},
-                       "duration": {"nanoseconds": self.last_ns - start}, "message_count": sum(self.counts.values())}],
-            "custom_data": dict(self.custom_data), "ros_distro": "jazzy"}}
+        return bag_metadata(self.path.name, {t: (self._types[t][0], self._types[t][1], n) for t, n in self.counts.items()},
+                            self.first_ns or 0, self.last_ns, self.custom_data)
 
     def close(self):
         if self.closed:
@@ -170,19 +175,23 @@ def complete_records(path: Path) -> tuple:
     return schemas, channels, messages, cut
 
 
-def recover(path: Path, topics=None, out: Path | None = None) -> int:
+def recover(path: Path, topics=None, out: Path | None = None, custom_data: dict | None = None) -> int:
     """Rewrite a truncated MCAP file (writer killed) into a valid one; returns the complete messages it held.
 
-    Every complete record up to the damage is kept; the incomplete tail is dropped. ``topics``: keep only
-    these (all when None); ``out``: write there instead of replacing the file.
+    Every complete record up to the damage is kept; the incomplete tail is dropped. The file gets the
+    rosbag2 metadata record, and ``metadata.yaml`` is written beside it, as a recorder's close writes them
+    (``custom_data``: rosbag2's custom data, such as the run's ROS domain). ``topics``: keep only these (all
+    when None); ``out``: write there instead of replacing the file (no metadata.yaml then).
     """
     path = Path(path)
     schemas, channels, messages, _ = complete_records(path)
     held = sum(1 for m in messages if m.channel_id in channels)
     if topics is not None:
         channels = {k: c for k, c in channels.items() if c.topic in topics}
-    out = Path(out) if out is not None else path
-    tmp = out.with_suffix(".recovered")
+    target = Path(out) if out is not None else path
+    tmp = target.with_suffix(".recovered")
+    counts = {k: 0 for k in channels}
+    first = last = None
     with open(tmp, "wb") as f:
         w = Writer(f, compression=CompressionType.ZSTD)
         w.start(profile=Profile.ROS2, library="rocket-twin recover")
@@ -192,8 +201,17 @@ def recover(path: Path, topics=None, out: Path | None = None) -> int:
         for m in messages:
             if m.channel_id in cid:
                 w.add_message(cid[m.channel_id], m.log_time, m.data, m.publish_time, m.sequence)
+                counts[m.channel_id] += 1
+                first = m.log_time if first is None else min(first, m.log_time)
+                last = m.log_time if last is None else max(last, m.log_time)
+        meta = bag_metadata(target.name, {c.topic: (schemas[c.schema_id].name if c.schema_id in schemas else "",
+                                                    c.metadata.get("offered_qos_profiles", ""), counts[k])
+                                          for k, c in channels.items()}, first or 0, last or 0, custom_data or {})
+        w.add_metadata("rosbag2", {"serialized_metadata": yaml.safe_dump(meta, sort_keys=False)})
         w.finish()
-    tmp.replace(out)
+    tmp.replace(target)
+    if out is None:
+        (path.parent / "metadata.yaml").write_text(yaml.safe_dump(meta, sort_keys=False))
     return held
 
 

@@ -51,8 +51,23 @@ def test_truncated_file_is_recovered_up_to_the_damage(tmp_path):
     data = Path(w.path).read_bytes()
     Path(w.path).write_bytes(data[: len(data) - 100])
     assert not is_complete(w.path)
-    kept = recover(w.path)
+    assert not (tmp_path / "metadata.yaml").exists()
+    kept = recover(w.path, custom_data={"ros_domain_id": "17"})
     assert is_complete(w.path)
     with AnyReader([w.path]) as r:
         n = sum(1 for _ in r.messages())
     assert n == kept and 1500 < kept < 2000
+    # like a closed recording: the rosbag2 metadata record in the file and metadata.yaml beside it, so the
+    # folder opens as a rosbag2 bag (rosbags reads metadata.yaml) with the counts of what was kept
+    import yaml
+    from mcap.reader import make_reader
+    with open(w.path, "rb") as f:
+        rec = [m for m in make_reader(f).iter_metadata() if m.name == "rosbag2"]
+    assert len(rec) == 1
+    info = yaml.safe_load(rec[0].metadata["serialized_metadata"])["rosbag2_bagfile_information"]
+    assert info["message_count"] == kept and info["custom_data"] == {"ros_domain_id": "17"}
+    assert info["topics_with_message_count"][0]["topic_metadata"]["type"] == "sensor_msgs/msg/Imu"
+    assert yaml.safe_load((tmp_path / "metadata.yaml").read_text())["rosbag2_bagfile_information"] == info
+    with AnyReader([tmp_path]) as r:
+        assert sum(c.msgcount for c in r.connections) == kept
+        assert [c.topic for c in r.connections] == ["/imu/data"]

@@ -21,4 +21,6 @@ def read_text_file(path, error=ConfigError, accepted: str = "a text file") -> st
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # allow_inf_nan=False: a NaN or infinite number anywhere in the mission file (a scale factor, a wind table
+    # row, a soft-iron entry) is refused by field at load, before a node could fail on it mid-start
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)

@@ -21,22 +21,34 @@ def _vec3(v, name):
 class InertialAxisCfg(_Strict):
     """Errors of one triad (accelerometer or gyro), the same model on each axis (IEEE Std 952 terms)."""
 
-    range: float = Field(gt=0, description="full scale, +- [m/s^2 or rad/s]; readings saturate there")
+    range: float = Field(gt=0, le=1e5, description="full scale, +- [m/s^2 or rad/s]; readings saturate there")
     resolution_bits: int = Field(default=16, ge=4, le=32, description="ADC word over the full range (quantisation)")
     noise_density: float = Field(ge=0, le=1.0, description="white noise [m/s^2/sqrt(Hz) or rad/s/sqrt(Hz)]")
-    bias_turn_on_sigma: float = Field(default=0.0, ge=0, description="1-sigma bias drawn at power-on [m/s^2 or rad/s]")
-    bias_instability: float = Field(default=0.0, ge=0, description="Allan deviation floor [m/s^2 or rad/s]")
+    bias_turn_on_sigma: float = Field(default=0.0, ge=0, le=1e3, description="1-sigma bias drawn at power-on [m/s^2 or rad/s]")
+    bias_instability: float = Field(default=0.0, ge=0, le=1e3, description="Allan deviation floor [m/s^2 or rad/s]")
     bias_correlation_time_s: float = Field(default=100.0, gt=0, le=1e6, description="Gauss-Markov time of the instability")
-    bias_random_walk: float = Field(default=0.0, ge=0, description="rate random walk [m/s^2/sqrt(s) or rad/s/sqrt(s)]")
+    bias_random_walk: float = Field(default=0.0, ge=0, le=1e3, description="rate random walk [m/s^2/sqrt(s) or rad/s/sqrt(s)]")
     scale_factor_ppm: List[float] = Field(default_factory=lambda: [0.0, 0.0, 0.0], description="per axis")
     misalignment_mrad: List[float] = Field(default_factory=lambda: [0.0, 0.0, 0.0],
                                            description="cross-axis coupling (xy, xz, yz), symmetric small angles")
-    g_sensitivity: float = Field(default=0.0, ge=0, description="gyro only: rad/s per m/s^2 of specific force")
+    g_sensitivity: float = Field(default=0.0, ge=0, le=1.0, description="gyro only: rad/s per m/s^2 of specific force")
 
     @field_validator("scale_factor_ppm", "misalignment_mrad")
     @classmethod
     def _three(cls, v, info):
+        # a scale factor of 10 % or a cross-axis angle of 0.1 rad is already a broken part
+        limit = {"scale_factor_ppm": 1e5, "misalignment_mrad": 100.0}[info.field_name]
+        if any(abs(x) > limit for x in v):
+            raise ValueError(f"{info.field_name} = {list(v)}: accepted -{limit:g} to {limit:g} per axis")
         return _vec3(v, info.field_name)
+
+    @model_validator(mode="after")
+    def _biases_within_range(self):
+        for name in ("bias_turn_on_sigma", "bias_instability"):
+            if getattr(self, name) > self.range:
+                raise ValueError(f"{name} = {getattr(self, name):g} is larger than the full scale range = "
+                                 f"{self.range:g}: accepted a bias below the range")
+        return self
 
 
 class ImuCfg(_Strict):
@@ -88,6 +100,8 @@ class MagCfg(_Strict):
     @field_validator("hard_iron_t")
     @classmethod
     def _three(cls, v):
+        if any(abs(x) > 1e-3 for x in v):          # 1 mT: twenty times the Earth's field
+            raise ValueError(f"hard_iron_t = {list(v)}: accepted -1e-3 to 1e-3 T per axis")
         return _vec3(v, "hard_iron_t")
 
     @field_validator("soft_iron")
@@ -95,6 +109,8 @@ class MagCfg(_Strict):
     def _matrix(cls, v):
         if len(v) != 3 or any(len(r) != 3 for r in v):
             raise ValueError("soft_iron must be a 3 x 3 matrix")
+        if any(abs(x) > 10.0 for r in v for x in r):
+            raise ValueError(f"soft_iron = {v}: accepted entries from -10 to 10 (1 on the diagonal: no distortion)")
         return v
 
 
@@ -119,4 +135,6 @@ class SensorsCfg(_Strict):
     def _ok(self):
         if len(self.imu.radial_offset_m) != 2:
             raise ValueError("imu.radial_offset_m must have 2 values (y, z)")
+        if any(abs(v) > 5.0 for v in self.imu.radial_offset_m):
+            raise ValueError(f"imu.radial_offset_m = {list(self.imu.radial_offset_m)}: accepted -5 to 5 m from the axis")
         return self

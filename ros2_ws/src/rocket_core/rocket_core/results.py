@@ -38,6 +38,7 @@ class FlightResult:
     real_time_factor: float = 0.0            # paced mode's factor; 0: as fast as possible
     late_steps: int = -1                     # paced mode: steps later than rocket_core.pacing.LATE_TOLERANCE_S
     max_lateness_s: float = math.nan
+    outcome: str = ""                        # why the flight ended (rocket_dynamics' DynamicsModel.outcome)
 
 
 class RowRecorder:
@@ -100,10 +101,16 @@ class Summary:
     late_steps: int = -1
     max_lateness_ms: float = math.nan
     ros_domain_id: int = -1                  # the graph's ROS domain (-1: not a graph run)
+    warnings: tuple = ()                     # what the user must see: the flight's and the preflight's doubts
 
     def to_json(self) -> str:
         return json.dumps({k: (None if isinstance(v, float) and math.isnan(v) else v)
                            for k, v in asdict(self).items()}, indent=2)
+
+
+# the rail-exit speed below which a summary warns: 15 m/s (50 ft/s), the usual amateur-rocketry minimum for
+# fin-stabilised vehicles (the fins need airspeed to hold the attitude against a crosswind)
+MIN_RAIL_EXIT_SPEED_MPS = 15.0
 
 
 def _event(res, name, attr="t"):
@@ -130,6 +137,14 @@ def summarize(res: FlightResult) -> Summary:
     flying = (res.t <= (td if not math.isnan(td) else res.t[-1])) & (res.t >= t_rail)
     t_apo = float(res.t[i])
     ascent = (res.t <= t_apo) & (res.t >= t_rail)
+    v_rail = _event(res, "rail_exit", "value")
+    warnings = []
+    if math.isnan(_event(res, "rail_exit")):
+        warnings.append(f"the vehicle never flew: it did not leave the rail (highest point {float(h[i]):.2f} m "
+                        f"above the site)")
+    elif v_rail < MIN_RAIL_EXIT_SPEED_MPS:
+        warnings.append(f"rail exit at {v_rail:.1f} m/s, below the {MIN_RAIL_EXIT_SPEED_MPS:.0f} m/s at which the "
+                        f"fins can hold the vehicle against a crosswind (a longer rail or more thrust)")
     return Summary(
         apogee_m=float(h[i]), apogee_time_s=float(res.t[i]),
         max_speed_mps=float(np.max(res.speed_mps)), max_mach=float(np.max(res.mach)),
@@ -144,7 +159,7 @@ def summarize(res: FlightResult) -> Summary:
         touchdown_time_s=td, touchdown_latitude_deg=lat_td, touchdown_longitude_deg=lon_td,
         flight_time_s=float(res.t[-1]), steps=len(res.t), mach_clamped_steps=int(res.mach_clamped_steps),
         imu_saturated_samples=int(res.imu_saturated_samples), real_time_factor=float(res.real_time_factor),
-        late_steps=int(res.late_steps), max_lateness_ms=float(res.max_lateness_s) * 1e3)
+        late_steps=int(res.late_steps), max_lateness_ms=float(res.max_lateness_s) * 1e3, warnings=tuple(warnings))
 
 
 _LABELS = (
@@ -190,4 +205,4 @@ def format_summary(s: Summary, title: str = "") -> str:
     w0 = max(len(r[0]) for r in rows)
     w1 = max(len(r[1]) for r in rows)
     head = [title, "-" * (w0 + w1 + 8)] if title else []
-    return "\n".join(head + [f"{a:<{w0}}  {b:>{w1}}  {c}" for a, b, c in rows])
+    return "\n".join(head + [f"{a:<{w0}}  {b:>{w1}}  {c}" for a, b, c in rows] + [f"WARNING: {w}" for w in s.warnings])

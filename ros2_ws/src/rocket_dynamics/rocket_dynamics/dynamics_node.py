@@ -144,7 +144,11 @@ class DynamicsNode(Node):
         k = self.s.step
         if self.final_step is not None:
             if self.closing_since is None and self._have(k, final=True):
-                self._finish(RunStatus.FINISHED, "touchdown" if self.s.landed else "max_time_s reached")
+                outcome = self.model.outcome(self.s)
+                if self.model.failed(outcome):        # no flight: the run ends non-zero, saying why
+                    self._finish(RunStatus.ABORTED, outcome, EXIT_ERROR)
+                else:
+                    self._finish(RunStatus.FINISHED, outcome)
             return
         if not self._have(k):
             return

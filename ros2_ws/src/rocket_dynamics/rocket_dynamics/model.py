@@ -28,6 +28,8 @@ from rocket_core.types import (PHASE_FLIGHT, PHASE_LANDED, PHASE_PAD, PHASE_RAIL
 from .mass import MassModel
 from .rigid_body import Rail, derivative, rk4_step
 
+# a vehicle still on the rail this long after the motor's burn never flies: the run ends there, non-zero
+RAIL_GRACE_S = 2.0
 
 @dataclass(frozen=True)
 class DynState:
@@ -341,5 +343,22 @@ class DynamicsModel:
             thrust_force_body=tuple(thr * c for c in self.thrust_dir), specific_force_body=s.specific_force,
             phase=self.phase(s))
 
+    def outcome(self, s: DynState):
+        """Why the flight ends at this state ('touchdown', 'max_time_s reached', or, for a vehicle still on the rail
+        ``RAIL_GRACE_S`` after the motor's burn, a sentence saying so: ``failed(outcome)``), or None (flying)."""
+        if s.landed:
+            return "touchdown"
+        if not s.rail_exited and s.t >= self.motor.burn_time_s + RAIL_GRACE_S - 1e-9:
+            return (f"the vehicle never left the rail: still on it at t = {s.t:.2f} s, {RAIL_GRACE_S:g} s after the "
+                    f"motor's burn ({self.motor.burn_time_s:.2f} s)")
+        if s.t >= self.max_time_s - 1e-9:
+            return "max_time_s reached"
+        return None
+
+    @staticmethod
+    def failed(outcome) -> bool:
+        """True for an outcome that is not a flight (the run ends non-zero)."""
+        return outcome not in (None, "touchdown", "max_time_s reached")
+
     def finished(self, s: DynState) -> bool:
-        return s.landed or s.t >= self.max_time_s - 1e-9
+        return self.outcome(s) is not None
