@@ -213,10 +213,21 @@ def assert_mcap_reads(path: Path):
 def test_killing_a_node_stops_the_run_naming_it(tmp_path, victim):
     domain = 171 + PARTICIPANTS.index(victim)
     cfg = long_config(tmp_path, f"kill_{victim}")
+    # another run's Fast DDS files: one alive (its lock held here), one dead (no holder); neither is this run's
+    import fcntl
+    from rocket_bringup import shm
+    others = [f"fastrtps_{os.getpid():x}{victim[:4].encode().hex()}{i}" for i in range(2)]
+    for name in others:
+        for f in (name, name + "_el"):
+            (shm.SHM_DIR / f).write_bytes(b"")
+    held = os.open(shm.SHM_DIR / (others[0] + "_el"), os.O_RDONLY)
+    fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)
     proc = start_cli(cfg, tmp_path / "runs", domain)
     run_dir = tmp_path / "runs" / f"kill_{victim}"
     wait_running(run_dir)
-    os.kill(node_pid(victim, cfg), signal.SIGKILL)
+    pid = node_pid(victim, cfg)
+    own = shm.mapped_segments(pid)             # the victim's shared-memory files: left behind by a SIGKILL
+    os.kill(pid, signal.SIGKILL)
     t_kill = time.monotonic()
     out, err = proc.communicate(timeout=60)
     stopped_in = time.monotonic() - t_kill
@@ -226,6 +237,15 @@ def test_killing_a_node_stops_the_run_naming_it(tmp_path, victim):
     produced = [t.name for t in TOPICS.values() if victim in t.producers]
     assert all(t in err for t in produced)
     assert "Traceback" not in err
+    # the launcher removed what the killed node left in /dev/shm, and nothing of the other run
+    assert own and not [f for f in own if (shm.SHM_DIR / f).exists()], own
+    try:
+        assert all((shm.SHM_DIR / f).exists() for name in others for f in (name, name + "_el"))
+    finally:
+        os.close(held)
+        for name in others:
+            for f in (name, name + "_el"):
+                (shm.SHM_DIR / f).unlink(missing_ok=True)
     msgs = assert_mcap_reads(run_dir / f"kill_{victim}.mcap")
     # everything recorded up to the fault: the per-step topics stop together (within the lockstep window)
     n_state = len(msgs["/rocket/state"])

@@ -31,7 +31,7 @@ from rocket_core.config import ConfigError, load_config
 from rocket_core.pacing import parse_progress
 from rocket_core.schedule import EXECUTABLES, PARTICIPANTS, TOPICS, critical_path
 
-from . import mcap_io
+from . import mcap_io, shm
 
 # signals that stop a run cleanly (the graph stopped, the recording closed, the summary written), with the
 # shell's exit code for each (128 + the signal number): Ctrl-C, `docker stop` / systemd / CI, a closed terminal
@@ -137,6 +137,8 @@ class Graph:
         self.env["PYTHONUNBUFFERED"] = "1"
         self.env["ROCKET_TWIN_LAUNCHER_PID"] = str(os.getpid())      # the nodes end when it is gone
         self.procs = {}
+        self.shm = set()              # Fast DDS shared-memory files the nodes mapped (removed when dead)
+        self.removed_shm = []
         self.logs = {}
 
     def start(self):
@@ -183,6 +185,13 @@ class Graph:
             p.wait()
         for f in self.logs.values():
             f.close()
+        self.removed_shm = shm.remove_dead(self.shm)     # what a killed node left in /dev/shm
+
+    def note_shm(self):
+        """Note the shared-memory files the live nodes have mapped (called while the run goes on)."""
+        for p in self.procs.values():
+            if p.poll() is None:
+                self.shm |= shm.mapped_segments(p.pid)
 
     def log_tail(self, name, lines=8) -> str:
         try:
@@ -329,8 +338,12 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     code, message, failed = 0, "flight completed", ""
     try:
         graph.start()
+        polls = 0
         while True:
             time.sleep(0.05)
+            polls += 1
+            if polls % 20 == 0:          # every second: the nodes' shared-memory files (removed if they die)
+                graph.note_shm()
             if view is not None:
                 view.poll()
             if interrupted["flag"] is not None:
