@@ -326,3 +326,67 @@ def test_a_vehicle_that_never_leaves_the_rail_ends_the_flight_after_the_burn(tmp
     assert DynamicsModel.failed(res.outcome) and res.outcome.startswith("the vehicle never left the rail")
     assert "rail_exit" not in {e.name for e in res.events}
     assert summarize(res).warnings[0].startswith("the vehicle never flew")
+
+
+# ---------------------------------------------------------------------------- property test over the schema
+def _leaves(d, path=()):
+    if isinstance(d, dict):
+        for k, v in d.items():
+            yield from _leaves(v, path + (k,))
+    elif isinstance(d, list) and d and isinstance(d[0], (dict, list)):
+        for i, v in enumerate(d):
+            yield from _leaves(v, path + (i,))
+    else:
+        yield path
+
+
+_DEFAULT = yaml.safe_load((Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml").read_text())
+_LEAVES = sorted(set(_leaves(_DEFAULT)), key=str)
+
+
+def _mutations():
+    from hypothesis import strategies as st
+    values = st.one_of(st.none(), st.text(max_size=4), st.integers(-10 ** 9, 10 ** 9), st.floats(), st.booleans(),
+                       st.lists(st.floats(-1e3, 1e3), max_size=4), st.just([]), st.just({}))
+    return st.tuples(st.sampled_from(_LEAVES), values)
+
+
+def test_random_mutations_of_the_default_mission_are_refused_by_field_or_fly(default_config_path):
+    """Any one field of the default mission replaced by a value of another type or range (hypothesis, a fixed
+    sequence of 60 cases): either the load refuses it with a ConfigError naming the field, or the preflight
+    refuses it (ConfigError), or it flies (0.3 s in process with the sensors: the models the nodes build from
+    the same file, so no node fails on it after start). Never another exception."""
+    import copy
+    from hypothesis import HealthCheck, given, settings
+    from rocket_bringup.inprocess import run_inprocess
+    from rocket_bringup.launcher import preflight
+    outcomes = {"refused at load": 0, "refused in preflight": 0, "flown": 0}
+
+    @settings(max_examples=60, deadline=None, derandomize=True, database=None,
+              suppress_health_check=list(HealthCheck))
+    @given(_mutations())
+    def case(mutation):
+        path, value = mutation
+        d = copy.deepcopy(_DEFAULT)
+        d["mission"]["max_time_s"] = 0.3
+        node = d
+        for k in path[:-1]:
+            node = node[k]
+        node[path[-1]] = value
+        try:
+            cfg = config_from_dict(d, "m.yaml", base_dir=str(default_config_path.parent))
+        except ConfigError as exc:
+            names = [str(k) for k in path if not isinstance(k, int)]
+            assert any(n in str(exc) for n in names[-2:]), (path, value, str(exc))
+            outcomes["refused at load"] += 1
+            return
+        try:
+            models = preflight(cfg)
+        except ConfigError:
+            outcomes["refused in preflight"] += 1
+            return
+        res = run_inprocess(cfg, models=models)
+        assert len(res.t) >= 1
+        outcomes["flown"] += 1
+    case()
+    assert outcomes["refused at load"] > 0 and outcomes["flown"] > 0, outcomes

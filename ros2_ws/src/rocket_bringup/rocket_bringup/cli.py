@@ -230,7 +230,31 @@ def _monte_carlo(cfg, args, models) -> int:
     return 0
 
 
+# the failures caused by what the user gave (a config, a data file, a recording, an option): one message
+# naming what is wrong and what is accepted, exit 2, wherever in a command they arise
+USER_ERRORS = ("ConfigError", "OverrideError", "AeroDatabaseError", "MotorFileError", "SoundingError", "ReplayError")
+EXIT_BUG = 1
+
+
 def main(argv=None) -> int:
+    """The one error path of every command: a user-caused failure prints its message and exits 2; anything
+    else is a bug, printed with its traceback and a line saying so (exit 1)."""
+    try:
+        return _main(argv)
+    except KeyboardInterrupt:
+        return 130
+    except Exception as exc:  # noqa: BLE001 - sorted into the user's and the program's
+        if any(c.__name__ in USER_ERRORS for c in type(exc).__mro__):
+            print(f"rocket-twin: {exc}", file=sys.stderr)
+            return 2
+        import traceback
+        traceback.print_exc()
+        print("rocket-twin: the lines above are a bug in rocket-twin, not a fault in your input; please report "
+              "them with the command you ran", file=sys.stderr)
+        return EXIT_BUG
+
+
+def _main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="rocket-twin", description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
     for name in ("run", "fly", "validate"):
