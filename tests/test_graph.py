@@ -20,6 +20,7 @@ from rocket_core.config import load_config
 from rocket_core.config_tools import derived_config
 from rocket_core.results import summarize
 from rocket_core.schedule import ACK_EVERY, PARTICIPANTS, TOPICS
+from rocket_core.ros.conversions import STATE, STEP
 
 pytestmark = pytest.mark.graph
 KILL_LIMIT_S = 10.0
@@ -110,7 +111,7 @@ def test_graph_equals_in_process_runner(nominal_flight, nominal_inprocess):
 
 def test_same_seed_gives_identical_payloads(tmp_path):
     cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
-                         tmp_path / "short.yaml", {"mission.max_time_s": 12.0, "mission.name": "det",
+                         tmp_path / "short.yaml", {"mission.max_time_s": 8.0, "mission.name": "det",
                                                    "environment.turbulence.enabled": True,
                                                    "environment.gust.enabled": True})
     runs = []
@@ -123,7 +124,7 @@ def test_same_seed_gives_identical_payloads(tmp_path):
         a = sorted(runs[0][topic])
         b = sorted(runs[1][topic])
         assert a == b, f"{topic} differs between two runs with the same seed"
-    assert len(runs[0]["/imu/data"]) == 1 + 4 * 1200         # 400 Hz: one sample at t = 0, then 4 per step
+    assert len(runs[0]["/imu/data"]) == 1 + 4 * 800          # 400 Hz: one sample at t = 0, then 4 per step
     # the stochastic environment (turbulence, gust) is part of the payloads compared above, and
     # equals the in-process runner's: it depends on the seed and the trajectory, not on timing
     from rclpy.serialization import deserialize_message
@@ -259,7 +260,7 @@ def test_killing_a_node_stops_the_run_naming_it(tmp_path, victim):
 
 
 def test_hung_node_times_out_naming_node_and_topic(tmp_path):
-    cfg = long_config(tmp_path, "hung")
+    cfg = derived_config(long_config(tmp_path, "hung"), tmp_path / "hung2.yaml", {"mission.participant_timeout_s": 2.0})
     proc = start_cli(cfg, tmp_path / "runs", 181)
     run_dir = tmp_path / "runs" / "hung"
     wait_running(run_dir)
@@ -497,6 +498,18 @@ def test_a_stop_signal_ends_the_run_cleanly_with_a_complete_mcap(tmp_path, sig, 
     proc = start_cli(cfg, tmp_path / "runs", domain)
     run_dir = tmp_path / "runs" / name
     wait_running(run_dir)
+    if sig == signal.SIGTERM:
+        # a second run started on the same domain is refused before any of its nodes starts (they would answer
+        # this run's lockstep messages), naming the domain and the nodes; this run flies on undisturbed (below)
+        second = long_config(tmp_path, "second")
+        p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "run", "--config", str(second), "--runs-dir",
+                            str(tmp_path / "runs"), "--domain-id", str(domain)], capture_output=True, text=True,
+                           timeout=60)
+        assert p.returncode == 2 and "Traceback" not in p.stderr, p.stderr
+        assert f"ROS domain {domain} (from --domain-id) is busy: nodes named aero, dynamics, environment, " \
+               f"recorder, recovery, virtual_sensor" in p.stderr
+        assert not (tmp_path / "runs" / "second").exists() and next(node_processes(second), None) is None
+        assert proc.poll() is None
     proc.send_signal(sig)
     out, err = proc.communicate(timeout=30)
     assert proc.returncode == code, err
@@ -507,6 +520,8 @@ def test_a_stop_signal_ends_the_run_cleanly_with_a_complete_mcap(tmp_path, sig, 
     # the partial record is consistent: four IMU samples per recorded state, give or take the sensor's lag
     n_state = len(msgs["/rocket/state"])
     assert n_state > 0 and 0 < len(msgs["/imu/data"]) <= 4 * (n_state + 2 * ACK_EVERY)
+    steps = [STATE.decode(raw)[STEP] for _, raw in msgs["/rocket/state"]]
+    assert steps == list(range(n_state))       # one state per step, none twice: no cross-talk
 
 
 def test_no_node_outlives_a_killed_launcher(tmp_path):

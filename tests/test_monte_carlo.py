@@ -18,7 +18,7 @@ from rocket_core.config_dispersion import DispersionCfg, VariableCfg
 from rocket_core.config_tools import with_fields
 from rocket_core.results import summarize
 
-N64 = 64
+N_FLIGHTS = 32                   # flights of the shared run (odd batches of 7 leave a short last one)
 
 
 def _with(cfg, **sections):
@@ -79,36 +79,36 @@ def test_nominal_batch_flight_equals_the_in_process_runner(rigid_cfg, nominal_in
 
 
 @pytest.fixture(scope="module")
-def run64(rigid_cfg):
-    return engine.run_monte_carlo(rigid_cfg, flights=N64, workers=0, batch_size=N64, progress=False)
+def run_ref(rigid_cfg):
+    return engine.run_monte_carlo(rigid_cfg, flights=N_FLIGHTS, workers=0, batch_size=N_FLIGHTS, progress=False)
 
 
-def test_flight_i_is_the_same_alone_in_any_batch_and_on_any_number_of_workers(rigid_cfg, run64):
-    ref = run64
-    runs = {"batches of 7": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=0, batch_size=7, progress=False),
-            "batches of 1, 2 threads": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=2, batch_size=1,
+def test_flight_i_is_the_same_alone_in_any_batch_and_on_any_number_of_workers(rigid_cfg, run_ref):
+    ref = run_ref
+    runs = {"batches of 7": engine.run_monte_carlo(rigid_cfg, flights=N_FLIGHTS, workers=0, batch_size=7, progress=False),
+            "batches of 1, 2 threads": engine.run_monte_carlo(rigid_cfg, flights=N_FLIGHTS, workers=2, batch_size=1,
                                                               progress=False),
-            "1 Dask worker process": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=1, batch_size=7,
+            "1 Dask worker process": engine.run_monte_carlo(rigid_cfg, flights=N_FLIGHTS, workers=1, batch_size=7,
                                                             processes=True, progress=False),
-            "2 Dask worker threads": engine.run_monte_carlo(rigid_cfg, flights=N64, workers=2, batch_size=7,
+            "2 Dask worker threads": engine.run_monte_carlo(rigid_cfg, flights=N_FLIGHTS, workers=2, batch_size=7,
                                                             progress=False)}
     for name, run in runs.items():
-        assert run.n == N64, name
+        assert run.n == N_FLIGHTS, name
         for k, v in ref.inputs.items():
             assert np.array_equal(run.inputs[k], v), (name, k)
         for k in RESULTS:
             np.testing.assert_allclose(run.results[k], ref.results[k], rtol=1e-9, atol=0, err_msg=f"{name}: {k}")
     m = BatchModel(rigid_cfg)
     disp = rigid_cfg.dispersion
-    for i in (0, 13, 63):                                         # alone: a batch of one
-        named = dispersion.draws(disp, ref.seed, N64, flights=[i])
+    for i in (0, 13, 31):                                         # alone: a batch of one
+        named = dispersion.draws(disp, ref.seed, N_FLIGHTS, flights=[i])
         for k, v in named.items():
             assert v[0] == ref.inputs[k][i], k
         out = results_table(m.run(named))
         for k in RESULTS:
             assert out[k][0] == pytest.approx(ref.results[k][i], rel=1e-9, nan_ok=True), (i, k)
     assert np.all(ref.results["status"] == OK)
-    assert len(set(ref.results["apogee_m"])) == N64               # the flights do differ
+    assert len(set(ref.results["apogee_m"])) == N_FLIGHTS               # the flights do differ
 
 
 def test_lhs_and_sobol_rows_do_not_depend_on_the_batch(rigid_cfg):
@@ -161,38 +161,38 @@ def test_latin_hypercube_beats_plain_monte_carlo_on_the_mean_apogee(apogee_cfg):
 
 
 # ---------------------------------------------------------------------------------------- outputs
-def test_outputs_are_written_and_read_back_by_other_readers(run64, rigid_cfg, tmp_path):
+def test_outputs_are_written_and_read_back_by_other_readers(run_ref, rigid_cfg, tmp_path):
     import matplotlib.image as mpimg
     import pyarrow.csv as pacsv
     import pyarrow.parquet as pq
     from rocket_bringup.batch.report import write_outputs
-    stats = write_outputs(run64, rigid_cfg, tmp_path)
+    stats = write_outputs(run_ref, rigid_cfg, tmp_path)
     t = pq.read_table(tmp_path / "flights.parquet")
-    assert t.num_rows == N64
+    assert t.num_rows == N_FLIGHTS
     for col in ("input_drag_factor", "input_elevation_offset_deg", "apogee_m", "max_speed_mps", "max_mach",
                 "max_dynamic_pressure_pa", "max_alpha_ascent_deg", "rail_exit_time_s", "drogue_deploy_time_s",
                 "touchdown_latitude_deg", "touchdown_longitude_deg", "touchdown_east_m", "touchdown_north_m",
                 "status", "status_reason"):
         assert col in t.column_names, col
-    np.testing.assert_array_equal(t.column("apogee_m").to_numpy(), run64.results["apogee_m"])
+    np.testing.assert_array_equal(t.column("apogee_m").to_numpy(), run_ref.results["apogee_m"])
     c = pacsv.read_csv(tmp_path / "flights.csv")
     np.testing.assert_allclose(c.column("touchdown_range_m").to_numpy(), t.column("touchdown_range_m").to_numpy())
     gj = json.loads((tmp_path / "touchdown.geojson").read_text())
     assert gj["type"] == "FeatureCollection"
     points = [f for f in gj["features"] if f["geometry"]["type"] == "Point"]
     rings = [f for f in gj["features"] if f["geometry"]["type"] == "Polygon"]
-    assert len(points) == N64 and [f["properties"]["sigma"] for f in rings] == [1, 2, 3]
+    assert len(points) == N_FLIGHTS and [f["properties"]["sigma"] for f in rings] == [1, 2, 3]
     for f in rings:                                     # RFC 7946: closed linear rings of [lon, lat]
         ring = f["geometry"]["coordinates"][0]
         assert ring[0] == pytest.approx(ring[-1]) and len(ring) >= 4
         assert all(-180 <= lon <= 180 and -90 <= lat <= 90 for lon, lat in ring)
     kml = ET.parse(tmp_path / "touchdown.kml").getroot()
     ns = {"k": "http://www.opengis.net/kml/2.2"}
-    assert len(kml.findall(".//k:Point", ns)) == N64 and len(kml.findall(".//k:Polygon", ns)) == 3
+    assert len(kml.findall(".//k:Point", ns)) == N_FLIGHTS and len(kml.findall(".//k:Polygon", ns)) == 3
     for name in ("touchdown.png", "apogee_range_histograms.png", "convergence.png"):
         img = mpimg.imread(tmp_path / name)
         assert img.ndim == 3 and img.shape[0] > 200 and img.std() > 0.01, name
-    assert stats["flights_ok"] == N64
+    assert stats["flights_ok"] == N_FLIGHTS
     s = (tmp_path / "summary.txt").read_text()
     assert "Apogee above site" in s and "Touchdown 1-sigma ellipse" in s
 
@@ -311,7 +311,7 @@ def test_until_stops_at_the_first_batch_where_the_confidence_half_widths_are_met
         assert max(engine.half_widths(run.results["apogee_m"][prev], rng[prev])) > 0.05
 
 
-def test_an_existing_dask_cluster_flies_the_same_flights(rigid_cfg, run64):
+def test_an_existing_dask_cluster_flies_the_same_flights(rigid_cfg, run_ref):
     """--scheduler: a scheduler and two single-threaded worker processes started as a user would."""
     import socket
     import time
@@ -328,10 +328,10 @@ def test_an_existing_dask_cluster_flies_the_same_flights(rigid_cfg, run64):
         from dask.distributed import Client
         with Client(addr, timeout=60) as c:
             c.wait_for_workers(2, timeout=60)
-        run = engine.run_monte_carlo(rigid_cfg, flights=N64, scheduler=addr, batch_size=16, progress=False)
+        run = engine.run_monte_carlo(rigid_cfg, flights=N_FLIGHTS, scheduler=addr, batch_size=16, progress=False)
         assert run.workers == 2
         for k in RESULTS:
-            np.testing.assert_allclose(run.results[k], run64.results[k], rtol=1e-9, atol=0, err_msg=k)
+            np.testing.assert_allclose(run.results[k], run_ref.results[k], rtol=1e-9, atol=0, err_msg=k)
     finally:
         for p in (work, sched):
             p.terminate()

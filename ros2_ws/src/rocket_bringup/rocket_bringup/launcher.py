@@ -31,7 +31,7 @@ from rocket_core.config import ConfigError, load_config
 from rocket_core.pacing import parse_progress
 from rocket_core.schedule import EXECUTABLES, PARTICIPANTS, TOPICS, critical_path
 
-from . import mcap_io, shm
+from . import domain_probe, mcap_io, shm
 
 # signals that stop a run cleanly (the graph stopped, the recording closed, the summary written), with the
 # shell's exit code for each (128 + the signal number): Ctrl-C, `docker stop` / systemd / CI, a closed terminal
@@ -313,9 +313,16 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     """
     t0 = time.monotonic()
     cfg = load_config(config_path)      # raises ConfigError before anything starts
+    domain, source = resolve_domain(domain_id)
+    probe = domain_probe.Probe(domain)   # who is on the run's domain, found while the preflight works
     warnings = preflight(cfg).warnings
     for w in warnings if not quiet else ():
         print(f"warning: {w}", file=sys.stderr, flush=True)
+    taken = sorted(set(probe.result()) & set(PARTICIPANTS))
+    if taken:                            # refused before anything is started or deleted
+        raise ConfigError(f"ROS domain {domain} ({source}) is busy: nodes named {', '.join(taken)} (another run of "
+                          f"the twin) are on it, and this run's nodes would answer its messages; accepted: a "
+                          f"domain without them (--domain-id N or ROS_DOMAIN_ID, 0-{MAX_DOMAIN_ID})")
     name = name or cfg.mission.name
     base = Path(runs_dir) if runs_dir else Path(cfg.recorder.output_dir)
     run_dir = base / name
@@ -324,7 +331,6 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     for stale in (mcap_path, run_dir / "metadata.yaml", run_dir / "summary.json"):
         if stale.exists():
             stale.unlink()
-    domain, source = resolve_domain(domain_id)
     if not quiet:
         print(f"ROS domain {domain} ({source}): a stack joins the run with ROS_DOMAIN_ID={domain}", flush=True)
     graph = Graph(config_path, run_dir, domain, node_command, cfg.mission.real_time_priority)

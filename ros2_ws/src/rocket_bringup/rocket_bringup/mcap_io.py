@@ -117,6 +117,7 @@ class BagWriter:
         self._seq = 0
         self.closed = False
         self.custom_data = {}          # rosbag2's custom_data (string -> string): the run's ROS domain
+        self.rejected = {}             # topic -> messages not recorded (a negative or unreadable stamp)
 
     def add_topic(self, topic: str, type_name: str, qos_yaml: str):
         if type_name not in self._schemas:
@@ -129,8 +130,16 @@ class BagWriter:
         self._types = getattr(self, "_types", {})
         self._types[topic] = (type_name, qos_yaml)
 
-    def write(self, topic: str, data: bytes, log_ns: int | None = None):
-        t = stamp_ns(data, self._types[topic][0]) if log_ns is None else log_ns
+    def write(self, topic: str, data: bytes, log_ns: int | None = None) -> bool:
+        """Record one message at its log time (the header stamp unless given). A message whose time is negative,
+        beyond 2^63 ns or unreadable (a foreign sender's) is not recorded: counted in ``rejected``, False."""
+        try:
+            t = stamp_ns(data, self._types[topic][0]) if log_ns is None else int(log_ns)
+        except (struct.error, TypeError, ValueError):
+            t = -1
+        if not 0 <= t < 2 ** 63:
+            self.rejected[topic] = self.rejected.get(topic, 0) + 1
+            return False
         self._w.add_message(self._channels[topic], log_time=t, publish_time=t, data=data, sequence=self._seq)
         self._seq += 1
         if self._seq % 200 == 0:
@@ -138,6 +147,7 @@ class BagWriter:
         self.counts[topic] += 1
         self.first_ns = t if self.first_ns is None else min(self.first_ns, t)
         self.last_ns = max(self.last_ns, t)
+        return True
 
     def metadata(self) -> dict:
         return bag_metadata(self.path.name, {t: (self._types[t][0], self._types[t][1], n) for t, n in self.counts.items()},

@@ -60,9 +60,21 @@ class RecorderNode(Node):
         def cb(data):
             if self.bag.closed:
                 return
-            self.bag.write(name, data, stamp_ns(data, TOPICS[key].type) + delay_ns if delay_ns else None)
+            try:
+                log_ns = stamp_ns(data, TOPICS[key].type) + delay_ns if delay_ns else None
+            except Exception:  # noqa: BLE001 - an unreadable message: BagWriter.write refuses it below
+                log_ns = -1
+            if not self.bag.write(name, data, log_ns):
+                # never die on what a foreign sender put on a topic: say so once per topic, count it
+                if self.bag.rejected[name] == 1:
+                    self.get_logger().warning(f"recorder: a message on {name} with a negative or unreadable stamp "
+                                              f"was not recorded (further ones are counted in silence)")
+                return
             if key == "state":
-                step = cv.STATE.decode(data)[cv.STEP]
+                try:
+                    step = cv.STATE.decode(data)[cv.STEP]
+                except Exception:  # noqa: BLE001 - not a state of this graph's layout (recorded as it came)
+                    return
                 if acknowledges(step):
                     self.ack_pub.publish(cv.ack_to_cdr(step, stamp_ns(data) * 1e-9, "recorder"))
             elif key == "sensor_ack":
@@ -109,7 +121,8 @@ class RecorderNode(Node):
     def close(self):
         if not self.bag.closed:
             self.bag.close()
-            self.get_logger().info(f"wrote {sum(self.bag.counts.values())} messages to {self.bag.path}")
+            self.get_logger().info(f"wrote {sum(self.bag.counts.values())} messages to {self.bag.path}"
+                                   + (f"; not recorded (bad stamp): {self.bag.rejected}" if self.bag.rejected else ""))
 
     def on_shutdown(self):
         self.close()

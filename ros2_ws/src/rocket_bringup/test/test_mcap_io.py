@@ -71,3 +71,20 @@ def test_truncated_file_is_recovered_up_to_the_damage(tmp_path):
     with AnyReader([tmp_path]) as r:
         assert sum(c.msgcount for c in r.connections) == kept
         assert [c.topic for c in r.connections] == ["/imu/data"]
+
+
+def test_a_negative_or_unreadable_stamp_is_counted_not_recorded_and_the_file_stays_whole(tmp_path):
+    """What a foreign sender may put on a recorded topic (a stamp of -1 s, a message too short to hold a
+    stamp) is refused by the writer, counted, and the file closes and reads as usual."""
+    from rocket_core.ros.qos import profile, qos_yaml
+    w = BagWriter(tmp_path, "t")
+    w.add_topic("/imu/data", "sensor_msgs/msg/Imu", qos_yaml(profile("sensor")))
+    assert w.write("/imu/data", _imu_bytes(10_000_000))
+    assert not w.write("/imu/data", _imu_bytes(-1_000_000_000))
+    assert not w.write("/imu/data", b"\x00\x01")
+    assert not w.write("/imu/data", _imu_bytes(0), log_ns=-5)
+    assert w.write("/imu/data", _imu_bytes(20_000_000))
+    w.close()
+    assert w.rejected == {"/imu/data": 3} and w.counts == {"/imu/data": 2}
+    with AnyReader([w.path]) as r:
+        assert [t for _, t, _ in r.messages()] == [10_000_000, 20_000_000]
