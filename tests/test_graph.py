@@ -2,6 +2,7 @@
 the MCAP read back with rosbags, equality with the in-process runner, determinism, and
 what happens when a node dies or the user presses Ctrl-C."""
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -142,7 +143,7 @@ def test_same_seed_gives_identical_payloads(tmp_path):
 def start_cli(cfg: Path, runs: Path, domain: int):
     env = dict(os.environ)
     return subprocess.Popen([sys.executable, "-m", "rocket_bringup.cli", "run", "--config", str(cfg),
-                             "--runs-dir", str(runs), "--domain-id", str(domain)],
+                             "--runs-dir", str(runs), "--domain-id", str(domain), "--no-plots"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
 
 
@@ -291,7 +292,8 @@ def test_a_vehicle_that_never_leaves_the_rail_stops_the_graph_non_zero_saying_wh
     cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
                          tmp_path / "stuck.yaml", {"mission.name": "stuck", "vehicle.components.3.mass_kg": 420.0})
     p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "run", "--config", str(cfg), "--runs-dir",
-                        str(tmp_path / "runs"), "--domain-id", "199"], capture_output=True, text=True, timeout=120)
+                        str(tmp_path / "runs"), "--domain-id", "199", "--no-plots"], capture_output=True, text=True,
+                       timeout=120)
     assert p.returncode == 1 and "Traceback" not in p.stderr
     assert "run stopped: the vehicle never left the rail: still on it at t = 8.33 s" in p.stderr
     assert "WARNING: the vehicle never flew" in p.stdout
@@ -506,8 +508,10 @@ def test_a_stop_signal_ends_the_run_cleanly_with_a_complete_mcap(tmp_path, sig, 
                             str(tmp_path / "runs"), "--domain-id", str(domain)], capture_output=True, text=True,
                            timeout=60)
         assert p.returncode == 2 and "Traceback" not in p.stderr, p.stderr
-        assert f"ROS domain {domain} (from --domain-id) is busy: nodes named aero, dynamics, environment, " \
-               f"recorder, recovery, virtual_sensor" in p.stderr
+        # the nodes its probe discovered in its 1 s (on a loaded machine not always all six)
+        named = re.search(rf"ROS domain {domain} \(from --domain-id\) is busy: nodes named ([a-z_, ]+) \(another run",
+                          p.stderr)
+        assert named and set(named.group(1).split(", ")) <= set(PARTICIPANTS), p.stderr
         assert not (tmp_path / "runs" / "second").exists() and next(node_processes(second), None) is None
         assert proc.poll() is None
     proc.send_signal(sig)

@@ -265,6 +265,8 @@ def _main(argv=None) -> int:
         if name in ("run", "fly"):
             p.add_argument("--name", default=None, help="run name (default: mission.name)")
             p.add_argument("--runs-dir", default=None, help="parent folder of runs/<name>/ (default: recorder.output_dir)")
+            p.add_argument("--no-plots", action="store_true",
+                           help="skip the PNG plots (alpha_beta.png, trajectory.png): the summary and the recording only")
         if name == "run":
             p.add_argument("--domain-id", type=_domain_id, default=None, metavar="N",
                            help="the run's ROS domain (default: $ROS_DOMAIN_ID if set, else one chosen from the "
@@ -351,7 +353,7 @@ def _main(argv=None) -> int:
             return 2
     if args.cmd == "run":
         from .launcher import main_run
-        return main_run(cfg_path, args.name, args.runs_dir, args.domain_id)
+        return main_run(cfg_path, args.name, args.runs_dir, args.domain_id, plots=not args.no_plots)
     if args.cmd == "replay":
         return _replay(args)
     if args.cmd == "view":
@@ -399,8 +401,9 @@ def _main(argv=None) -> int:
     out = Path(args.runs_dir or cfg.recorder.output_dir) / (args.name or cfg.mission.name + f"_inprocess_{args.mode}")
     out.mkdir(parents=True, exist_ok=True)
     (out / "summary.json").write_text(s.to_json())
-    from .plots import plot_flight
-    plot_flight(res, out, cfg.mission.name)
+    if not args.no_plots:
+        from .plots import plot_flight
+        plot_flight(res, out, cfg.mission.name)
     print(format_summary(s, f"In-process flight ({args.mode}) -> {out / 'summary.json'}"))
     if models.dynamics.failed(res.outcome):
         print(f"run stopped: {res.outcome}", file=sys.stderr)

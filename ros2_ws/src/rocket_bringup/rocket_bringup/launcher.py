@@ -314,11 +314,11 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     t0 = time.monotonic()
     cfg = load_config(config_path)      # raises ConfigError before anything starts
     domain, source = resolve_domain(domain_id)
-    probe = domain_probe.Probe(domain)   # who is on the run's domain, found while the preflight works
+    probe = domain_probe.Probe(domain, PARTICIPANTS)   # the run's node names on its domain, while the preflight works
     warnings = preflight(cfg).warnings
     for w in warnings if not quiet else ():
         print(f"warning: {w}", file=sys.stderr, flush=True)
-    taken = sorted(set(probe.result()) & set(PARTICIPANTS))
+    taken = probe.result()
     if taken:                            # refused before anything is started or deleted
         raise ConfigError(f"ROS domain {domain} ({source}) is busy: nodes named {', '.join(taken)} (another run of "
                           f"the twin) are on it, and this run's nodes would answer its messages; accepted: a "
@@ -392,8 +392,8 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     return GraphResult(code, run_dir, mcap_path, message, failed, time.monotonic() - t0, domain, warnings)
 
 
-def main_run(config_path, name=None, runs_dir=None, domain_id=None) -> int:
-    """CLI body of ``rocket-twin run``: fly, then print and save the summary."""
+def main_run(config_path, name=None, runs_dir=None, domain_id=None, plots: bool = True) -> int:
+    """CLI body of ``rocket-twin run``: fly, then print and save the summary (and the plots unless not asked)."""
     from rocket_core.results import format_summary, summarize
     from .flight_from_mcap import flight_from_mcap
     try:
@@ -411,8 +411,9 @@ def main_run(config_path, name=None, runs_dir=None, domain_id=None) -> int:
         s = summarize(flight)
         s = replace(s, ros_domain_id=res.domain_id, warnings=tuple(res.warnings) + s.warnings)
         (res.run_dir / "summary.json").write_text(s.to_json())
-        from .plots import plot_flight
-        plot_flight(flight, res.run_dir, res.run_dir.name)
+        if plots:
+            from .plots import plot_flight
+            plot_flight(flight, res.run_dir, res.run_dir.name)
         print(format_summary(s, f"Summary of {res.run_dir} ({'complete' if res.code == 0 else 'partial'})"))
         print(f"MCAP: {res.mcap}   summary: {res.run_dir / 'summary.json'}   wall time {res.wall_s:.1f} s")
     return res.code
