@@ -178,7 +178,7 @@ def test_navigator_uses_the_configured_earth_rate():
     the navigator used to hard-code would let it drift by Coriolis and centrifugal terms."""
     from rocket_core import frames
     from rocket_core.earth import Wgs84Earth
-    from rocket_virtual_sensor.navigation import Strapdown
+    from rocket_virtual_sensor.strapdown import Strapdown
     lat, lon = math.radians(-36.85), math.radians(143.75)
     p0 = np.array(frames.geodetic_to_ecef(lat, lon, 220.0))
     c = np.array(frames.dcm_ned_to_ecef(lat, lon))

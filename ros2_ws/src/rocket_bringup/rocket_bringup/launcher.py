@@ -138,7 +138,6 @@ class Graph:
         self.env["ROCKET_TWIN_LAUNCHER_PID"] = str(os.getpid())      # the nodes end when it is gone
         self.procs = {}
         self.shm = set()              # Fast DDS shared-memory files the nodes mapped (removed when dead)
-        self.removed_shm = []
         self.logs = {}
 
     def start(self):
@@ -185,7 +184,7 @@ class Graph:
             p.wait()
         for f in self.logs.values():
             f.close()
-        self.removed_shm = shm.remove_dead(self.shm)     # what a killed node left in /dev/shm
+        shm.remove_dead(self.shm)     # what a killed node left in /dev/shm
 
     def note_shm(self):
         """Note the shared-memory files the live nodes have mapped (called while the run goes on)."""

@@ -18,8 +18,8 @@ import math
 import numpy as np
 
 from rocket_core.config import ConfigError
+from rocket_env.atmosphere import G0
 
-G0 = 9.80665
 MARGIN_MACH = np.linspace(0.1, 0.8, 8)       # the lift-off and early-boost regime
 
 

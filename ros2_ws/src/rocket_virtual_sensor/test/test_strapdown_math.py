@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from rocket_virtual_sensor.navigation import matmul3, orthonormalize, rotvec_to_dcm
+from rocket_virtual_sensor.strapdown import matmul3, orthonormalize, rotvec_to_dcm
 
 
 @pytest.mark.parametrize("angle", [0.0, 1e-9, 3e-5, 9.99e-5, 1.001e-4, 0.01, 1.0, 3.0])
