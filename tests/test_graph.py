@@ -1,6 +1,7 @@
 """The node graph end to end: real rclpy processes over Fast DDS on isolated ROS domains,
 the MCAP read back with rosbags, equality with the in-process runner, determinism, and
 what happens when a node dies or the user presses Ctrl-C."""
+import json
 import os
 import re
 import signal
@@ -117,9 +118,21 @@ def test_same_seed_gives_identical_payloads(tmp_path):
                                                    "environment.gust.enabled": True})
     runs = []
     for i in range(2):
-        res = run_graph(cfg, name=f"det{i}", runs_dir=str(tmp_path / "runs"), domain_id=161 + i)
+        intruder = None
+        if i == 1:      # a foreign node on the second run's domain sends bad messages on every lockstep topic
+            intruder = start_intruder(tmp_path / "sent.json", 161 + i)
+        try:
+            res = run_graph(cfg, name=f"det{i}", runs_dir=str(tmp_path / "runs"), domain_id=161 + i, quiet=True)
+        finally:
+            if intruder is not None:
+                intruder.wait(timeout=20)
         assert res.code == 0, res.message
         runs.append(read_all(res.mcap))
+    # none of its messages reached the run (its DDS partition) nor the recording; the summary names it
+    sent = json.loads((tmp_path / "sent.json").read_text())
+    assert set(sent) == {TOPICS[k].name for k in INTRUDED} and min(sent.values()) >= 20, sent
+    for topic in sent:
+        assert f"foreign publisher on {topic}: node '/intruder' (not a producer of this run)" in "\n".join(res.warnings)
     assert runs[0].keys() == runs[1].keys()
     for topic in runs[0]:
         a = sorted(runs[0][topic])
@@ -140,6 +153,53 @@ def test_same_seed_gives_identical_payloads(tmp_path):
 
 
 # ---------------------------------------------------------------------------- faults
+INTRUDED = ("state", "environment", "aero_loads", "recovery_loads", "sensor_ack", "recorder_ack")
+
+
+def start_intruder(out: Path, domain: int, topics=INTRUDED, profiles: Path | None = None):
+    """tests/tools/intrude.py on a run's domain: NaN, 1e300, out-of-sequence and negative-stamp messages on
+    the lockstep topics while the run flies (in the run's DDS partition when given its profiles file)."""
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain))
+    if profiles is not None:
+        env["FASTRTPS_DEFAULT_PROFILES_FILE"] = str(profiles)
+    proc = subprocess.Popen([sys.executable, str(Path(__file__).parent / "tools" / "intrude.py"), str(out),
+                             "--topics", ",".join(topics)], env=env, stdout=subprocess.PIPE, text=True)
+    assert proc.stdout.readline().strip() == "intruding"
+    return proc
+
+
+def test_a_misbehaving_sender_inside_the_run_stops_it_naming_topic_step_and_sender(tmp_path):
+    """A node that has the run's DDS partition (its profiles file) and sends bad state and aero-load messages:
+    the first one that reaches a node stops the run, exit 1, the headline naming the topic, the step, what is
+    wrong and the publishers on the topic; no node dies with a traceback; the MCAP reads up to the stop."""
+    cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
+                         tmp_path / "bad.yaml", {"mission.max_time_s": 30.0, "mission.name": "bad"})
+    proc = start_cli(cfg, tmp_path / "runs", 163)
+    profiles = tmp_path / "runs" / "bad" / "logs" / "fastdds_profiles.xml"
+    t_end = time.monotonic() + 30
+    while not profiles.exists() and time.monotonic() < t_end:
+        time.sleep(0.02)
+    intruder = start_intruder(tmp_path / "sent.json", 163, ("state", "aero_loads"), profiles)
+    try:
+        out, err = proc.communicate(timeout=90)
+    finally:
+        proc.kill()
+        intruder.wait(timeout=20)
+    assert proc.returncode == 1, err
+    headline = re.search(r"refused input: (/rocket/state|/rocket/aero_loads) at step (\d+): (.*); publishers on the "
+                         r"topic: (.*?)(;| \(exited)", err)
+    assert headline, err
+    topic, step, what, publishers = headline.group(1), int(headline.group(2)), headline.group(3), headline.group(4)
+    assert re.search(r"out of sequence|= (nan|1e\+300)|stamp -5 s", what), what
+    producer = "dynamics" if topic == "/rocket/state" else "aero"
+    assert f"'/{producer}' (the schedule's producer)" in publishers and "'/intruder' (not in the schedule)" in publishers
+    assert "Traceback" not in err + out
+    for log in (tmp_path / "runs" / "bad" / "logs").glob("*.log"):
+        assert "Traceback" not in log.read_text(), log
+    states = read_all(tmp_path / "runs" / "bad" / "bad.mcap")["/rocket/state"]
+    assert 1 <= len(states) <= step + 2
+
+
 def start_cli(cfg: Path, runs: Path, domain: int):
     env = dict(os.environ)
     return subprocess.Popen([sys.executable, "-m", "rocket_bringup.cli", "run", "--config", str(cfg),
@@ -152,7 +212,7 @@ def wait_running(run_dir: Path, timeout=60.0):
     log = run_dir / "logs" / "dynamics.log"
     while time.monotonic() - t0 < timeout:
         if log.exists() and "starting lockstep" in log.read_text(errors="replace"):
-            time.sleep(1.5)
+            time.sleep(1.0)
             return
         time.sleep(0.1)
     raise AssertionError("graph did not start")
@@ -402,7 +462,7 @@ def test_paced_run_holds_the_wall_clock_and_reports_lateness(tmp_path):
     assert "Paced at (x real time)" in out and "Steps late" in out
     assert "progress: t =" in out and "\r" not in out and "\x1b" not in out
     assert out.splitlines()[0].startswith("ROS domain 187 (from ROS_DOMAIN_ID): a stack joins the run with ROS_DOMAIN_ID=187")
-    import json
+
     import yaml
     run = tmp_path / "runs" / "paced"
     meta = yaml.safe_load((run / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
@@ -424,7 +484,7 @@ def test_a_plain_rclpy_subscriber_reads_every_topic_of_a_live_run(tmp_path):
     (from the step it joined), with the fields the schedule says. Paced at real time, as a stack in the
     loop is fed: a subscriber slower than the graph loses what falls out of a publisher's history
     (KEEP_LAST), as with any ROS 2 publisher."""
-    import json
+
     cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
                          tmp_path / "live.yaml", {"mission.name": "live", "mission.max_time_s": 2.0,
                                                   "mission.real_time_factor": 1.0})
@@ -624,15 +684,14 @@ def test_summary_of_a_recording_cut_at_10_50_90_percent_covers_what_it_holds(nom
     from mcap.records import Channel, Message
     from mcap.stream_reader import StreamReader
     raw = nominal.mcap.read_bytes()
-    steps = []
-    for share in (0.1, 0.5, 0.9):
+    steps, procs = [], {}
+    for share in (0.1, 0.5, 0.9):           # the three summaries run while this test reads the files itself
         cut = tmp_path / f"cut_{int(share * 100)}.mcap"
         cut.write_bytes(raw[:int(len(raw) * share)])
-        p = subprocess.run([sys.executable, "-m", "rocket_bringup.cli", "summary", str(cut)], capture_output=True,
-                           text=True, timeout=120)
-        assert p.returncode == 1 and "is cut short (no MCAP footer)" in p.stderr and "Traceback" not in p.stderr
-        assert cut.read_bytes() == raw[:int(len(raw) * share)]
-        n = int(_re.search(r"\((\d+) steps, t = 0 to", p.stdout).group(1))
+        procs[share] = subprocess.Popen([sys.executable, "-m", "rocket_bringup.cli", "summary", str(cut)],
+                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    for share, proc in procs.items():
+        cut = tmp_path / f"cut_{int(share * 100)}.mcap"
         times = {"/rocket/state": set(), "/rocket/aero_loads": set()}
         topic = {}
         with open(cut, "rb") as f:
@@ -643,6 +702,10 @@ def test_summary_of_a_recording_cut_at_10_50_90_percent_covers_what_it_holds(nom
                     elif isinstance(rec, Message) and topic.get(rec.channel_id) in times:
                         times[topic[rec.channel_id]].add(rec.log_time)
         held = len(times["/rocket/state"] & times["/rocket/aero_loads"])
+        out, err = proc.communicate(timeout=120)
+        assert proc.returncode == 1 and "is cut short (no MCAP footer)" in err and "Traceback" not in err
+        assert cut.read_bytes() == raw[:int(len(raw) * share)]
+        n = int(_re.search(r"\((\d+) steps, t = 0 to", out).group(1))
         assert n == held and abs(len(times["/rocket/state"]) - held) <= 2
         steps.append(n)
     assert 0 < steps[0] < steps[1] < steps[2] < len(nominal_flight.t)

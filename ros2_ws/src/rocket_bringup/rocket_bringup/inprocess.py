@@ -187,3 +187,18 @@ def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | No
                 n_before = len(io.values["events"])
             steps[stage.name](io.view(stage))
         carried = io.values["events"][n_before:]      # dynamics' events of the advance go with the next step
+
+
+def serialised_inputs(cfg) -> dict:
+    """The per-step lockstep inputs of a flight (the keys of rocket_core.ros.conversions.READERS), serialised as
+    their producers send them in the node graph: topic key -> one CDR message per step, in step order."""
+    from rocket_core.ros import conversions as cv
+    out = {k: [] for k in cv.READERS}
+
+    def on_step(k, vs, env, aero, rec, *rest):
+        out["state"].append(cv.state_to_cdr(vs))
+        out["environment"].append(cv.env_to_cdr(env))
+        out["aero_loads"].append(cv.aero_to_cdr(aero))
+        out["recovery_loads"].append(cv.recovery_to_cdr(rec))
+    run_inprocess(cfg, on_step=on_step, sensors=False)
+    return out

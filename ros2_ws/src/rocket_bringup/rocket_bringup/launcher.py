@@ -31,7 +31,7 @@ from rocket_core.config import ConfigError, load_config
 from rocket_core.pacing import parse_progress
 from rocket_core.schedule import EXECUTABLES, PARTICIPANTS, TOPICS, critical_path
 
-from . import domain_probe, mcap_io, shm
+from . import domain_probe, isolation, mcap_io, shm
 
 # signals that stop a run cleanly (the graph stopped, the recording closed, the summary written), with the
 # shell's exit code for each (128 + the signal number): Ctrl-C, `docker stop` / systemd / CI, a closed terminal
@@ -116,13 +116,14 @@ class GraphResult:
     failed_node: str = ""
     wall_s: float = 0.0
     domain_id: int = -1
-    warnings: tuple = ()          # the preflight's plausibility warnings (rocket_bringup.plausibility)
+    warnings: tuple = ()          # the preflight's plausibility warnings, then the foreign publishers seen
 
 
 class Graph:
     """A running node graph."""
 
-    def __init__(self, config_path: Path, run_dir: Path, domain_id: int, node_command=None, rt_priority: int = 0):
+    def __init__(self, config_path: Path, run_dir: Path, domain_id: int, node_command=None, rt_priority: int = 0,
+                 partition: str = "", profiles_xml: str = ""):
         self.config_path = Path(config_path).resolve()
         self.rt_priority = rt_priority
         # participant -> the command that starts it (the installed executable; bench/floor_nodes.py
@@ -136,6 +137,11 @@ class Graph:
         self.env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
         self.env["PYTHONUNBUFFERED"] = "1"
         self.env["ROCKET_TWIN_LAUNCHER_PID"] = str(os.getpid())      # the nodes end when it is gone
+        # the run's own DDS partition: no writer outside the run reaches its nodes (rocket_bringup.isolation)
+        self.partition = partition or isolation.new_partition()
+        profiles = self.log_dir / "fastdds_profiles.xml"
+        profiles.write_text(profiles_xml or isolation.profiles_xml(self.partition))
+        self.env[isolation.ENV] = str(profiles)
         self.procs = {}
         self.shm = set()              # Fast DDS shared-memory files the nodes mapped (removed when dead)
         self.logs = {}
@@ -209,6 +215,24 @@ def _is_stopped(pid: int) -> bool:
 
 
 ABORT_LINE = re.compile(r"run ABORTED at step \d+ \(t = [^)]*\): (.*)$")
+
+
+REFUSED_LINE = re.compile(r"\]: \w+: (refused input: .*)$")
+FOREIGN_LINE = re.compile(r"\]: (foreign publisher on .*)$")
+
+
+def all_matches(log: Path, pattern) -> list:
+    """The first group of every line of a node's log that matches ``pattern``."""
+    try:
+        lines = Path(log).read_text(errors="replace").splitlines()
+    except OSError:
+        return []
+    return [m.group(1) for m in map(pattern.search, lines) if m]
+
+
+def last_match(log: Path, pattern):
+    found = all_matches(log, pattern)
+    return found[-1] if found else None
 
 
 def abort_reason(dynamics_log: Path):
@@ -317,6 +341,10 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     warnings = preflight(cfg).warnings
     for w in warnings if not quiet else ():
         print(f"warning: {w}", file=sys.stderr, flush=True)
+    # the run's DDS partition and profiles (a user's own profiles file kept): refused here if unreadable
+    partition = isolation.new_partition()
+    user_profiles = os.environ.get(isolation.ENV) or None
+    profiles = isolation.profiles_xml(partition, Path(user_profiles) if user_profiles else None)
     taken = probe.result()
     if taken:                            # refused before anything is started or deleted
         raise ConfigError(f"ROS domain {domain} ({source}) is busy: nodes named {', '.join(taken)} (another run of "
@@ -332,7 +360,7 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
             stale.unlink()
     if not quiet:
         print(f"ROS domain {domain} ({source}): a stack joins the run with ROS_DOMAIN_ID={domain}", flush=True)
-    graph = Graph(config_path, run_dir, domain, node_command, cfg.mission.real_time_priority)
+    graph = Graph(config_path, run_dir, domain, node_command, cfg.mission.real_time_priority, partition, profiles)
     graph.env.update(env or {})
     view = None if quiet else ProgressView(graph.log_dir / "dynamics.log")
     interrupted = {"flag": None}
@@ -363,6 +391,9 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
                 rc = bad[failed]
                 outs = [t.name for t in TOPICS.values() if failed in t.producers]
                 message = f"node '{failed}' {describe_exit(rc)}; its topics {', '.join(outs)} stopped"
+                refused = last_match(graph.log_dir / f"{failed}.log", REFUSED_LINE)
+                if refused:     # a participant stopped the run on an input that was not the schedule's step
+                    message = f"node '{failed}' stopped the run: {refused} ({describe_exit(rc)})"
                 aborted = abort_reason(graph.log_dir / "dynamics.log") if failed == "dynamics" else None
                 if aborted:     # dynamics ended the run; the headline says why (a timeout: the silent node)
                     reason, names = aborted
@@ -385,6 +416,9 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
             signal.signal(s, handler)
         if view is not None:
             view.close()
+    # writers on the run's topics that were not the run's (none reached it): the summary says so
+    foreign = all_matches(graph.log_dir / "recorder.log", FOREIGN_LINE)
+    warnings = tuple(warnings) + tuple(dict.fromkeys(foreign))
     if mcap_path.exists() and not mcap_io.is_complete(mcap_path):
         kept = mcap_io.recover(mcap_path, custom_data={"ros_domain_id": str(domain)})
         message += f"\n  recorder did not close {mcap_path}; recovered {kept} complete messages"

@@ -27,6 +27,8 @@ from rocket_core.schedule import ACK_EVERY, TOPICS, acknowledges, outputs_of, pu
 from .mcap_io import BagWriter, stamp_ns
 
 DRAIN_TIMEOUT_S = 5.0
+WATCH_PUBLISHERS_S = 1.0
+FOREIGN = "foreign publisher on "
 
 
 class RecorderNode(Node):
@@ -54,7 +56,10 @@ class RecorderNode(Node):
         self.final_step = None
         self.final_since = None
         self.exit_at = None
+        self.endpoints = {}            # (topic, node name) -> the first writer seen (the run's own)
+        self.foreign = set()           # writers on the run's topics that are not the run's (said once each)
         steady_timer(self, 0.05, self._tick)
+        steady_timer(self, WATCH_PUBLISHERS_S, self._watch_publishers)
 
     def _make_cb(self, key, name, delay_ns=0):
         def cb(data):
@@ -89,6 +94,28 @@ class RecorderNode(Node):
         if msg.status in (RunStatus.FINISHED, RunStatus.ABORTED):
             self.final_step = msg.final_step if msg.status == RunStatus.FINISHED else None
             self.final_since = time.monotonic()
+
+    def _watch_publishers(self):
+        """Say (once each) which writers on the run's topics are not the run's: a node the schedule does not
+        name as the topic's producer, or a second writer under a producer's name. None of them reaches the
+        run's nodes or this recording (rocket_bringup.isolation); the launcher puts these lines in the summary."""
+        if self.bag.closed:
+            return
+        for topic in TOPICS.values():
+            for info in self.get_publishers_info_by_topic(topic.name):
+                gid = bytes(info.endpoint_gid).hex()
+                if gid in self.foreign:
+                    continue
+                name = f"{info.node_namespace.rstrip('/')}/{info.node_name}"
+                if info.node_name in topic.producers and info.node_namespace == "/":
+                    if self.endpoints.setdefault((topic.name, info.node_name), gid) == gid:
+                        continue
+                    why = f"a second writer named '{info.node_name}'"
+                else:
+                    why = "not a producer of this run"
+                self.foreign.add(gid)
+                self.get_logger().warning(f"{FOREIGN}{topic.name}: node '{name}' ({why}); its messages did not reach "
+                                          f"the run's nodes and are not in the recording (the run's DDS partition)")
 
     def _drained(self):
         n = self.final_step + 1

@@ -22,6 +22,7 @@ from rocket_msgs.msg import RunStatus, StepAck
 
 from rocket_core.pacing import LATE_TOLERANCE_S, Pacer, Progress, phase_name
 from rocket_core.ros import conversions as cv
+from rocket_core.ros.guard import InputCheck, refusal
 from rocket_core.ros.participant import (EXIT_ERROR, EXIT_OK, EXIT_TIMEOUT, load_node_config, msg_class,
                                          spin_node, steady_timer, wait_matched)
 from rocket_core.ros.qos import topic_profile
@@ -51,8 +52,10 @@ class DynamicsNode(Node):
         outs = {k: msg_class(TOPICS[k].type) for k in outputs_of("dynamics") + ("status",)}
         self.pubs = {k: self.create_publisher(c, TOPICS[k].name, topic_profile(k)) for k, c in outs.items()}
         self.expected = {k: set(subscribers_of(k)) for k in outs}
+        self.settling = {}
         ins = {k: msg_class(TOPICS[k].type) for k in inputs_of("dynamics")}
         self.buf = {k: {} for k in ins if k not in ACK_TOPICS}
+        self.checks = {k: InputCheck(k, self.dt) for k in self.buf}
         self.acked = {k: -1 for k in ACK_TOPICS}
         for k, c in ins.items():
             self.create_subscription(c, TOPICS[k].name, self._make_cb(k), topic_profile(k), raw=True)
@@ -71,23 +74,39 @@ class DynamicsNode(Node):
     def _make_cb(self, key):
         """Raw CDR in: acks keep their step, loads and environment their model data by step."""
         if key in ACK_TOPICS:
+            producer = producer_of(key)
+
             def cb(data):
-                step, participant = cv.ack_from_cdr(data)
+                try:
+                    step, participant = cv.ack_from_cdr(data)
+                except Exception as exc:  # noqa: BLE001 - not a StepAck's layout
+                    return self._refuse(key, None, f"unreadable as {TOPICS[key].type} ({exc})")
                 if key == "recorder_ack" and participant == "recorder:closed":
                     self.get_logger().info("recorder closed the MCAP file; dynamics exits")
                     self.exit_code = self.final_code
                     return
-                self.acked[key] = max(self.acked[key], step)
+                if participant != producer or not self.acked[key] <= step <= self.s.step:
+                    return self._refuse(key, step, f"an acknowledgement from '{participant}' of step {step} (due: "
+                                                   f"from '{producer}', steps {self.acked[key]} to {self.s.step})")
+                self.acked[key] = step
                 if self.running:
                     self._try_advance(key)
             return cb
+        check, read = self.checks[key], cv.READERS[key][1]
 
         def cb(data):
-            step, value = cv.read_input(key, data, self.dt)
-            self.buf[key][step] = value
+            step, v, problem = check.take(data)
+            if problem is not None:
+                return self._refuse(key, step, problem)
+            self.buf[key][step] = read(v, self.dt)
             if self.running:
                 self._try_advance(key)
         return cb
+
+    def _refuse(self, key, step, problem):
+        """An input that is not the schedule's (rocket_core.ros.guard): the run stops, naming it."""
+        if self.closing_since is None:
+            self._finish(RunStatus.ABORTED, refusal(self, key, step, problem), EXIT_ERROR)
 
     def _on_ready(self, msg):
         self.ready.add(msg.participant)
@@ -196,7 +215,7 @@ class DynamicsNode(Node):
             return
         if not self.running:
             want = set(PARTICIPANTS) - {"dynamics"}
-            unmatched = wait_matched(self, self.pubs, self.expected)
+            unmatched = wait_matched(self, self.pubs, self.expected, self.settling)
             if want <= self.ready and not unmatched:
                 self.get_logger().info(f"all participants ready after {now - self.t0:.1f} s; starting lockstep")
                 self.running = True

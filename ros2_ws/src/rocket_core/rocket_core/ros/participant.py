@@ -30,12 +30,14 @@ from rocket_core.config import ConfigError, load_config
 from rocket_core.schedule import TOPICS, inputs_of, outputs_of, producer_of, subscribers_of
 
 from . import conversions as cv
+from .guard import InputCheck, refusal
 from .qos import topic_profile
 
 EXIT_OK, EXIT_CONFIG, EXIT_TIMEOUT, EXIT_ERROR = 0, 2, 3, 1
 WATCH_S = 0.05
 GC_THRESHOLD = 20000          # allocations between young-generation collections (Python's default: 700)
 BACKSTOP_MARGIN_S = 3.0
+SETTLE_S = 0.5                # how long a run waits at start for discovered subscribers beyond its own to match
 
 
 def load_node_config(node: Node):
@@ -51,20 +53,27 @@ def msg_class(type_name: str):
     return getattr(importlib.import_module(f"{pkg}.msg"), name)
 
 
-def wait_matched(node: Node, pubs: dict, required: dict) -> list:
+def wait_matched(node: Node, pubs: dict, required: dict, since: dict) -> list:
     """Topic keys whose publisher is not yet matched by every subscriber it must reach.
 
     ``required`` names, per topic key, the participants (node names) that subscribe to it. A count
     alone is not enough: any other subscriber on the topic (a user's stack, a second recorder) would
     make up the number while a participant is still unmatched, and the participant would miss step 0.
     So the named participants must be among the subscriptions discovered on the topic, and the
-    publisher matched by at least as many subscriptions as were discovered.
+    publisher matched by at least as many subscriptions as were discovered. A reader in another DDS
+    partition (rocket_bringup.isolation: another run's node) is discovered but never matched: once the
+    named ones are in and matched at least in number, the rest is waited for ``SETTLE_S`` at most
+    (``since``, kept by the caller, holds when that began per topic).
     """
     out = []
+    now = time.monotonic()
     for k, p in pubs.items():
         found = node.get_subscriptions_info_by_topic(p.topic_name)
-        if not required[k] <= {i.node_name for i in found} or p.get_subscription_count() < max(len(found),
-                                                                                              len(required[k])):
+        count = p.get_subscription_count()
+        if not required[k] <= {i.node_name for i in found} or count < len(required[k]):
+            since.pop(k, None)
+            out.append(k)
+        elif count < len(found) and now - since.setdefault(k, now) < SETTLE_S:
             out.append(k)
     return out
 
@@ -94,8 +103,10 @@ class Participant(Node):
         self.timeout = self.cfg.mission.participant_timeout_s
         self.pubs = {k: self.create_publisher(cls, TOPICS[k].name, topic_profile(k)) for k, cls in outputs.items()}
         self.expected = {k: set(subscribers_of(k)) for k in outputs}
+        self.settling = {}
         self.ready_pub = self.create_publisher(StepAck, TOPICS["ready"].name, topic_profile("ready"))
         self.inputs = tuple(inputs)
+        self.checks = {k: InputCheck(k, self.dt) for k in inputs}
         self.buf = {}
         self.subs = [self.create_subscription(cls, TOPICS[k].name, self._make_cb(k), topic_profile(k), raw=True)
                      for k, cls in inputs.items()]
@@ -107,10 +118,20 @@ class Participant(Node):
 
     # ------------------------------------------------------------------ protocol
     def _make_cb(self, key):
+        check = self.checks[key]
+        read = cv.READERS[key][1]
+
         def cb(data):
             self.last_input = time.monotonic()
             self.started = True
-            step, value = cv.read_input(key, data, self.dt)
+            if self.exit_code is not None:
+                return
+            step, v, problem = check.take(data)
+            if problem is not None:   # the run is stopped: what arrived is not the schedule's step (see guard)
+                self.get_logger().fatal(f"{self.participant}: {refusal(self, key, step, problem)}")
+                self.exit_code = EXIT_ERROR
+                return
+            value = read(v, self.dt)
             entry = self.buf.setdefault(step, {})
             entry[key] = value
             if len(entry) == len(self.inputs):
@@ -124,7 +145,7 @@ class Participant(Node):
 
     def _tick(self):
         if not self.is_ready:
-            missing = wait_matched(self, self.pubs, self.expected)
+            missing = wait_matched(self, self.pubs, self.expected, self.settling)
             if not missing and self.ready_pub.get_subscription_count() >= 1:
                 self.ready_pub.publish(cv.ack_to_cdr(StepAck.READY, 0.0, self.participant))
                 self.is_ready = True
