@@ -113,7 +113,8 @@ def test_graph_equals_in_process_runner(nominal_flight, nominal_inprocess):
 
 def test_same_seed_gives_identical_payloads(tmp_path):
     cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
-                         tmp_path / "short.yaml", {"mission.max_time_s": 8.0, "mission.name": "det",
+                         tmp_path / "short.yaml", {"mission.max_time_s": 9.0, "mission.name": "det",
+                                                   "mission.pad_hold_s": 1.0,
                                                    "environment.turbulence.enabled": True,
                                                    "environment.gust.enabled": True})
     runs = []
@@ -132,16 +133,25 @@ def test_same_seed_gives_identical_payloads(tmp_path):
     sent = json.loads((tmp_path / "sent.json").read_text())
     assert set(sent) == {TOPICS[k].name for k in INTRUDED} and min(sent.values()) >= 20, sent
     for topic in sent:
-        assert f"foreign publisher on {topic}: node '/intruder' (not a producer of this run)" in "\n".join(res.warnings)
+        assert f"foreign publisher on {topic}: node '/intruder' (not a producer of this run)" in "\n".join(
+            res.warnings), res.warnings
     assert runs[0].keys() == runs[1].keys()
     for topic in runs[0]:
         a = sorted(runs[0][topic])
         b = sorted(runs[1][topic])
         assert a == b, f"{topic} differs between two runs with the same seed"
-    assert len(runs[0]["/imu/data"]) == 1 + 4 * 800          # 400 Hz: one sample at t = 0, then 4 per step
+    from rclpy.serialization import deserialize_message
+    assert len(runs[0]["/imu/data"]) == 1 + 4 * 900          # 400 Hz: one sample at t = 0, then 4 per step
+    # a 1 s pad hold: 100 steps at rest on the rail, then ignition (the hold through the graph)
+    from rocket_msgs.msg import FlightEvent, RocketState
+    states = [deserialize_message(raw, RocketState) for _, raw in sorted(runs[0]["/rocket/state"])]
+    assert all(s.thrust_n == 0.0 and tuple(s.position_ecef_m) == tuple(states[0].position_ecef_m) for s in states[:101])
+    assert states[101].thrust_n > 0.0
+    ignition = [e for e in (deserialize_message(raw, FlightEvent) for _, raw in runs[0]["/rocket/events"])
+                if e.name == "ignition"]
+    assert [(e.step, e.header.stamp.sec) for e in ignition] == [(100, 1)]
     # the stochastic environment (turbulence, gust) is part of the payloads compared above, and
     # equals the in-process runner's: it depends on the seed and the trajectory, not on timing
-    from rclpy.serialization import deserialize_message
     from rocket_msgs.msg import Environment
     graph_env = [deserialize_message(raw, Environment) for _, raw in sorted(runs[0]["/rocket/environment"])]
     ref = []

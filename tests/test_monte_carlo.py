@@ -251,6 +251,8 @@ def test_a_mission_the_batch_path_cannot_fly_is_refused_by_name(default_cfg):
     cfg = _with(default_cfg, mission={"co_simulation": "load_hold"})
     with pytest.raises(BatchUnsupported, match="mission.co_simulation = 'load_hold'"):
         BatchModel(cfg)
+    with pytest.raises(BatchUnsupported, match="mission.pad_hold_s = 10: a pad hold is for the sensor feed"):
+        BatchModel(_with(default_cfg, mission={"pad_hold_s": 10.0}))
 
 
 def test_turbulence_gust_and_wind_fly_the_same_through_the_batch_path(rigid_cfg):

@@ -90,14 +90,16 @@ class AeroelasticModel:
 
     @classmethod
     def from_config(cls, cfg, mass_model, mach_points=None) -> "AeroelasticModel":
-        return cls(cfg.structure, cfg.vehicle, cfg.aero, cfg.mission.exchange_step_s, mass_model, mach_points)
+        return cls(cfg.structure, cfg.vehicle, cfg.aero, cfg.mission.exchange_step_s, mass_model, mach_points,
+                   cfg.mission.pad_hold_s)
 
-    def __init__(self, structure, vehicle, aero, dt, mass_model, mach_points=None):
+    def __init__(self, structure, vehicle, aero, dt, mass_model, mach_points=None, t_ignition=0.0):
         sc = structure
         self.enabled = sc.enabled
         self.coupling = sc.coupling if sc.enabled else "none"
         self.dt = dt
         self.mass_model = mass_model
+        self.t_ignition = t_ignition          # sim time of ignition (after a pad hold)
         if not self.enabled:
             return
         self.structure = st = VehicleStructure(vehicle, sc, mass_model)
@@ -135,7 +137,8 @@ class AeroelasticModel:
         return (1.0 - w) * a[i] + w * a[i + 1]
 
     def propellant(self, t):
-        return self.mass_model.motor.propellant(max(t, 0.0))
+        """Propellant left [kg] at sim time t."""
+        return self.mass_model.motor.propellant(max(t - self.t_ignition, 0.0))
 
     def step(self, es: ElasticState, state, aero: AeroOutput):
         """(ElasticState at k+1, (aero output with the increments applied per the coupling, ElasticOutput))

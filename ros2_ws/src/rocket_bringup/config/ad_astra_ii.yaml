@@ -8,6 +8,8 @@ mission:
   exchange_step_s: 0.01          # lockstep exchange step (DESIGN.md default)
   integration_substeps: 2        # RK4 sub-steps per exchange step (eq. 8), 5 ms
   max_time_s: 1500.0             # safety stop; the nominal flight lands well before
+  pad_hold_s: 0.0                # at rest on the rail before ignition, every sensor streaming (e.g. 10 for an
+                                 # estimator's alignment); 0: t = 0 is ignition, as in the paper
   co_simulation: coefficient_hold  # aero coefficients + slopes held, loads re-evaluated per RK4 stage
   participant_timeout_s: 5.0     # wall-clock time a participant may be silent in lockstep
 

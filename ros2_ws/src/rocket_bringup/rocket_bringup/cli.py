@@ -67,7 +67,7 @@ def _aero(cfg, args, m) -> int:
     from rocket_aero.plots import plot_database
     from .inprocess import run_inprocess
     db = m.aero.db
-    burn_cfg = cfg.model_copy(update={"mission": cfg.mission.model_copy(update={"max_time_s": m.dynamics.motor.burn_time_s})})
+    burn_cfg = cfg.model_copy(update={"mission": cfg.mission.model_copy(update={"max_time_s": m.dynamics.burn_end_s})})
     res = run_inprocess(burn_cfg)
     paths = plot_database(db, args.out, cfg.vehicle.name, (res.t, res.mass_kg, res.mach))
     for p in paths:

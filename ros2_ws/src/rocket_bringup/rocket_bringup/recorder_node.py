@@ -29,6 +29,7 @@ from .mcap_io import BagWriter, stamp_ns
 DRAIN_TIMEOUT_S = 5.0
 WATCH_PUBLISHERS_S = 1.0
 FOREIGN = "foreign publisher on "
+UNKNOWN_NODE = "_NODE_NAME_UNKNOWN_"       # what the ROS graph names an endpoint whose node it has not yet heard of
 
 
 class RecorderNode(Node):
@@ -104,8 +105,8 @@ class RecorderNode(Node):
         for topic in TOPICS.values():
             for info in self.get_publishers_info_by_topic(topic.name):
                 gid = bytes(info.endpoint_gid).hex()
-                if gid in self.foreign:
-                    continue
+                if gid in self.foreign or info.node_name == UNKNOWN_NODE:
+                    continue        # said already, or discovered before its node's name: looked at again later
                 name = f"{info.node_namespace.rstrip('/')}/{info.node_name}"
                 if info.node_name in topic.producers and info.node_namespace == "/":
                     if self.endpoints.setdefault((topic.name, info.node_name), gid) == gid:
@@ -147,6 +148,10 @@ class RecorderNode(Node):
 
     def close(self):
         if not self.bag.closed:
+            try:
+                self._watch_publishers()       # a last look: a writer whose node name came in since
+            except Exception:  # noqa: BLE001 - the graph is gone (shutdown): the file matters, not the look
+                pass
             self.bag.close()
             self.get_logger().info(f"wrote {sum(self.bag.counts.values())} messages to {self.bag.path}"
                                    + (f"; not recorded (bad stamp): {self.bag.rejected}" if self.bag.rejected else ""))

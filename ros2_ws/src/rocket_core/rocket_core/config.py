@@ -26,6 +26,12 @@ class MissionCfg(_Strict):
     exchange_step_s: float = Field(gt=0, le=0.1, description="lockstep exchange step")
     integration_substeps: int = Field(ge=1, le=100, description="RK4 sub-steps per exchange step")
     max_time_s: float = Field(gt=0, le=1.0e5)
+    pad_hold_s: float = Field(
+        default=0.0, ge=0.0, le=3600.0,
+        description="time on the pad before ignition, at rest on the rail, every sensor streaming (an estimator's "
+                    "alignment); sim time t = 0 is the start of the hold, ignition is at t = pad_hold_s. Default 0: "
+                    "the paper's case study starts at ignition, and its figures, the benchmarks and the Monte Carlo "
+                    "compare to that")
     co_simulation: Literal["coefficient_hold", "load_hold"] = "coefficient_hold"
     participant_timeout_s: float = Field(default=5.0, gt=0.1, le=60.0)
     real_time_factor: Optional[float] = Field(

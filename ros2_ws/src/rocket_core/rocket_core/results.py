@@ -102,6 +102,7 @@ class Summary:
     max_lateness_ms: float = math.nan
     ros_domain_id: int = -1                  # the graph's ROS domain (-1: not a graph run)
     warnings: tuple = ()                     # what the user must see: the flight's and the preflight's doubts
+    ignition_time_s: float = 0.0             # sim time of ignition: the pad hold (times above are sim times)
 
     def to_json(self) -> str:
         return json.dumps({k: (None if isinstance(v, float) and math.isnan(v) else v)
@@ -159,7 +160,8 @@ def summarize(res: FlightResult) -> Summary:
         touchdown_time_s=td, touchdown_latitude_deg=lat_td, touchdown_longitude_deg=lon_td,
         flight_time_s=float(res.t[-1]), steps=len(res.t), mach_clamped_steps=int(res.mach_clamped_steps),
         imu_saturated_samples=int(res.imu_saturated_samples), real_time_factor=float(res.real_time_factor),
-        late_steps=int(res.late_steps), max_lateness_ms=float(res.max_lateness_s) * 1e3, warnings=tuple(warnings))
+        late_steps=int(res.late_steps), max_lateness_ms=float(res.max_lateness_s) * 1e3, warnings=tuple(warnings),
+        ignition_time_s=_nan_to(_event(res, "ignition"), 0.0))
 
 
 _LABELS = (
@@ -190,13 +192,14 @@ _PACED = (
     ("max_lateness_ms", "Largest lateness", "ms", "{:.2f}"),
 )
 _DOMAIN = (("ros_domain_id", "ROS domain (ROS_DOMAIN_ID)", "-", "{:d}"),)
+_HOLD = (("ignition_time_s", "Ignition (after the pad hold)", "s", "{:.2f}"),)
 
 
 def format_summary(s: Summary, title: str = "") -> str:
     """The summary as an aligned text table."""
     rows = []
     extra = (_PACED if s.real_time_factor > 0 else ()) + (_DOMAIN if s.ros_domain_id >= 0 else ())
-    for key, label, unit, fmt in _LABELS + extra:
+    for key, label, unit, fmt in (_HOLD if s.ignition_time_s > 0 else ()) + _LABELS + extra:
         v = getattr(s, key)
         if key == "max_dynamic_pressure_pa":
             v = v / 1000.0

@@ -200,6 +200,10 @@ class DynamicsModel:
         self.n_sub = mission.integration_substeps
         self.scheme = mission.co_simulation
         self.max_time_s = mission.max_time_s
+        # a pad hold: at rest on the rail until ignition at t_ignition; the motor's curve and the mass model
+        # are in time since ignition, everything else in sim time
+        self.t_ignition = mission.pad_hold_s
+        self.burn_end_s = self.t_ignition + self.motor.burn_time_s
         self.length = v.length_m
         dp = math.radians(v.motor.thrust_misalignment_pitch_deg)
         dy = math.radians(v.motor.thrust_misalignment_yaw_deg)
@@ -230,13 +234,13 @@ class DynamicsModel:
 
     # ------------------------------------------------------------------ helpers
     def mass_at(self, t):
-        return self.mass.at(t)
+        return self.mass.at(t - self.t_ignition)
 
     def thrust(self, t):
-        return self.motor.thrust(t)
+        return self.motor.thrust(t - self.t_ignition)
 
     def _applied(self, loads):
-        td, nozzle_x, thrust = self.thrust_dir, self.nozzle_x, self.motor.thrust
+        td, nozzle_x, thrust = self.thrust_dir, self.nozzle_x, self.thrust
 
         def applied(t, y, c_be, mp):
             f, m = loads(t, y, c_be, mp)
@@ -248,7 +252,7 @@ class DynamicsModel:
 
     # ------------------------------------------------------------------ state
     def initial_state(self) -> DynState:
-        """At rest on the rail at t = 0 (ignition)."""
+        """At rest on the rail at t = 0 (the start of the pad hold; ignition when there is none)."""
         y = self.y0
         _, sf = derivative(0.0, y, self.earth, self.mass_at, self._applied(lambda *a: ((0.0,) * 3, (0.0,) * 3)),
                            True, self.rail)
@@ -304,11 +308,12 @@ class DynamicsModel:
         flags = (ns.ignited, ns.rail_exited, ns.burnout, ns.apogee, ns.landed)
         r = self.rail
         flags, found, (v_rail, h_apo, t_td, frac) = flight_events(
-            flags, old.t, old.y, ns.t, ns.y, self.motor.thrust(ns.t), self.motor.burn_time_s, r.r0, r.axis, r.length,
+            flags, old.t, old.y, ns.t, ns.y, self.thrust(ns.t), self.burn_end_s, r.r0, r.axis, r.length,
             self.h_ground)
         events = []
-        for hit, ev in zip(found, (("ignition", 0.0, 0, 0.0), ("rail_exit", ns.t, ns.step, v_rail),
-                                   ("burnout", self.motor.burn_time_s, ns.step, 0.0),
+        ign = self.t_ignition
+        for hit, ev in zip(found, (("ignition", ign, round(ign / self.dt), 0.0), ("rail_exit", ns.t, ns.step, v_rail),
+                                   ("burnout", self.burn_end_s, ns.step, 0.0),
                                    ("apogee", ns.t, ns.step, h_apo), ("touchdown", t_td, ns.step, frac))):
             if hit:
                 events.append(FlightEvent(*ev, "dynamics", tuple(ns.y)))
@@ -322,7 +327,7 @@ class DynamicsModel:
             return PHASE_LANDED
         if s.rail_exited:
             return PHASE_FLIGHT
-        return PHASE_RAIL if self.motor.thrust(s.t) > 0.0 or s.t > 0.0 else PHASE_PAD
+        return PHASE_RAIL if self.thrust(s.t) > 0.0 or s.t > self.t_ignition else PHASE_PAD
 
     def observe(self, s: DynState) -> VehicleState:
         """The published state at t_k, with derived geodetic and NED quantities."""
@@ -333,8 +338,8 @@ class DynamicsModel:
         om = self.earth.omega
         g_eff = (g[0] + om * om * r[0], g[1] + om * om * r[1], g[2])
         g_ned = frames.rotate_t(c_en, g_eff)
-        mp = self.mass.at(s.t)
-        thr = self.motor.thrust(s.t)
+        mp = self.mass_at(s.t)
+        thr = self.thrust(s.t)
         return VehicleState(
             t=s.t, step=s.step, position_ecef=tuple(r), velocity_ecef=tuple(v), q_body_to_ecef=tuple(q),
             omega_body=tuple(w), latitude_deg=math.degrees(lat), longitude_deg=math.degrees(lon), altitude_m=h,
@@ -348,9 +353,9 @@ class DynamicsModel:
         ``RAIL_GRACE_S`` after the motor's burn, a sentence saying so: ``failed(outcome)``), or None (flying)."""
         if s.landed:
             return "touchdown"
-        if not s.rail_exited and s.t >= self.motor.burn_time_s + RAIL_GRACE_S - 1e-9:
+        if not s.rail_exited and s.t >= self.burn_end_s + RAIL_GRACE_S - 1e-9:
             return (f"the vehicle never left the rail: still on it at t = {s.t:.2f} s, {RAIL_GRACE_S:g} s after the "
-                    f"motor's burn ({self.motor.burn_time_s:.2f} s)")
+                    f"motor's burn ended ({self.burn_end_s:.2f} s)")
         if s.t >= self.max_time_s - 1e-9:
             return "max_time_s reached"
         return None

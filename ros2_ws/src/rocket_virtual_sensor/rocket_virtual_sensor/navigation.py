@@ -354,17 +354,18 @@ class Navigator:
         return ekf, dr
 
 
-def model_specific_force(mass, aero):
+def model_specific_force(mass, aero, t_ignition: float = 0.0):
     """The twin's axial specific force (t, speed, height) -> (thrust - drag) / mass [m/s^2]:
-    the motor's thrust, the mass model, the database's C_A at the estimated Mach (US76, no wind)."""
+    the motor's thrust, the mass model, the database's C_A at the estimated Mach (US76, no wind);
+    t is sim time, ignition at ``t_ignition`` (after a pad hold)."""
     from rocket_env.atmosphere import us76
     motor = mass.motor
     s_ref = aero.db.s_ref
 
     def f(t, speed, height):
         atm = us76(min(max(height, -4000.0), 80000.0))
-        m = mass.at(t).mass
-        thrust = motor.thrust(t)
+        m = mass.at(t - t_ignition).mass
+        thrust = motor.thrust(t - t_ignition)
         mach = speed / atm.speed_of_sound
         ca = aero.coefficients(mach, 0.0, 0.0, m, thrust > 0.0).ca
         return (thrust - 0.5 * atm.density * speed * speed * s_ref * ca) / m
@@ -382,12 +383,13 @@ def imu_to_cg(cfg, mass):
     aft to fore as the propellant burns); GNSS, barometer and the published solution refer to the CG."""
     imu = cfg.sensors.imu
     y, z = imu.radial_offset_m
+    t_ign = cfg.mission.pad_hold_s
 
     def r(t):
         if imu.position_from_nose_m is None:
             return np.zeros(3)
         # IMU relative to the CG in FRD: (x_cg - s_imu, y, z); the CG relative to the IMU in FLU: flip
-        return np.array([-(mass.at(t).x_cg - imu.position_from_nose_m), y, z])
+        return np.array([-(mass.at(t - t_ign).x_cg - imu.position_from_nose_m), y, z])
     return r
 
 
@@ -406,7 +408,7 @@ def build_navigation(cfg, earth, mass_model=None, aero_model=None):
         if aero_model is None:
             from rocket_aero.model import AeroModel
             aero_model = AeroModel.from_config(cfg, mass_model)
-        model_f = model_specific_force(mass_model, aero_model)
+        model_f = model_specific_force(mass_model, aero_model, cfg.mission.pad_hold_s)
     lever = imu_to_cg(cfg, mass_model)
 
     def make(state, model):

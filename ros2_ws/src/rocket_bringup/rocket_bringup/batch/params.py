@@ -49,6 +49,10 @@ def check_supported(cfg):
     if cfg.mission.co_simulation != "coefficient_hold":
         problems.append(f"mission.co_simulation = {cfg.mission.co_simulation!r}: the batch path flies "
                         "'coefficient_hold' only")
+    if cfg.mission.pad_hold_s:
+        problems.append(f"mission.pad_hold_s = {cfg.mission.pad_hold_s:g}: a pad hold is for the sensor feed (the "
+                        "node graph and `fly`), not in the batch path; accepted: 0 (the trajectory after ignition "
+                        "is the same)")
     if problems:
         raise BatchUnsupported("mission cannot be flown by the batch runner:\n" + "\n".join("  " + p for p in problems))
 

@@ -81,7 +81,9 @@ def publishers_text(node, key: str) -> str:
         infos = []
     if not infos:
         return f"publishers on the topic: none left in the graph (the schedule's producer: {', '.join(topic.producers)})"
-    named = [f"'{i.node_namespace.rstrip('/')}/{i.node_name}'"
+    named = [f"a participant not yet named in the graph (gid {bytes(i.endpoint_gid).hex()})"
+             if i.node_name == "_NODE_NAME_UNKNOWN_" else
+             f"'{i.node_namespace.rstrip('/')}/{i.node_name}'"
              + (" (the schedule's producer)" if i.node_name in topic.producers else " (not in the schedule)")
              for i in infos]
     return "publishers on the topic: " + ", ".join(named)
