@@ -378,6 +378,7 @@ def test_navigation_evaluates_from_the_recorded_run(nominal, tmp_path, default_c
     rows = evaluate(*from_mcap(nominal.mcap), tmp_path, "graph")
     assert len(rows["outages"]) == 1 and rows["outages"][0]["ratio"] >= 5.0
     assert rows["ekf"]["nees_fraction_in_95"] > 0.8
+    assert rows["ekf"]["attitude_nees_fraction_in_95"] >= 0.85      # from the covariance /nav/odom carries
     assert all(Path(f).is_file() for f in rows["figures"])
 
 

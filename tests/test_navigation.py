@@ -74,3 +74,6 @@ def test_ekf_beats_dead_reckoning_through_the_outage_and_is_consistent(flight):
     assert len(outages) == 1 and o["ratio"] >= 5.0, o
     # the position NEES stays inside the chi-square(3) 95 % interval for most of the flight
     assert rows["ekf"]["nees_fraction_in_95"] > 0.8
+    # and the attitude's, with the covariance /nav/odom publishes (the magnetometer's installation error a
+    # state: taken as white noise, 6.6 % of the samples were inside)
+    assert rows["ekf"]["attitude_nees_fraction_in_95"] >= 0.85, rows["ekf"]

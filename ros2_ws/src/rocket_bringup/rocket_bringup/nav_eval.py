@@ -25,8 +25,8 @@ def _series(rows, with_cov):
     pos = np.array([r[1] for r in rows])
     q = np.array([r[2] for r in rows])
     v = np.array([r[3] for r in rows])
-    cov = np.array([np.array(r[4]).reshape(6, 6)[:3, :3] for r in rows]) if with_cov else None
-    return ev.Series(t, pos, q, v, cov)
+    full = np.array([np.array(r[4]).reshape(6, 6) for r in rows]) if with_cov else None
+    return ev.Series(t, pos, q, v, full[:, :3, :3] if with_cov else None, full[:, 3:, 3:] if with_cov else None)
 
 
 def live(cfg, models=None, also=None):

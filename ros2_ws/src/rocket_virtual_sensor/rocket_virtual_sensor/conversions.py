@@ -61,8 +61,8 @@ def _odometry(o, pose_covariance, twist_covariance, angular) -> bytes:
 
 
 def nav_to_cdr(o) -> bytes:
-    """A navigation solution (NavOdometry) as nav_msgs/Odometry with its covariance (no angular rate)."""
-    return _odometry(o, o.pose_covariance, o.twist_covariance, (0.0, 0.0, 0.0))
+    """A navigation solution (NavOdometry) as nav_msgs/Odometry with its covariance and angular rate."""
+    return _odometry(o, o.pose_covariance, o.twist_covariance, o.angular_velocity_flu)
 
 
 def truth_to_cdr(o) -> bytes:

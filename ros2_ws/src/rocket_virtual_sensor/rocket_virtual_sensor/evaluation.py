@@ -31,6 +31,7 @@ class Series:
     orientation: np.ndarray         # (n, 4) [w, x, y, z] FLU -> ENU
     velocity_body: np.ndarray       # (n, 3) FLU
     position_cov: np.ndarray = None  # (n, 3, 3) ENU, or None
+    attitude_cov: np.ndarray = None  # (n, 3, 3) rotation about the ENU axes [rad^2], or None
 
     def velocity_enu(self):
         return np.array([quat_to_dcm(q) @ v for q, v in zip(self.orientation, self.velocity_body)])
@@ -58,6 +59,12 @@ def errors(truth: Series, est: Series):
         cov = est.position_cov[ok]
         out["nees"] = np.array([e @ np.linalg.solve(c, e) for e, c in zip(dp, cov)])
         out["sigma"] = np.sqrt(np.trace(cov, axis1=1, axis2=2))
+    if est.attitude_cov is not None:
+        # the small rotation taking the truth to the estimate, about the ENU axes (the covariance's axes, as
+        # nav_msgs/Odometry's pose covariance is in the parent frame): the skew part of C_est C_true^T
+        d = np.array([quat_to_dcm(a) @ quat_to_dcm(b).T for a, b in zip(est.orientation[ok], truth.orientation[i])])
+        th = 0.5 * np.stack([d[:, 2, 1] - d[:, 1, 2], d[:, 0, 2] - d[:, 2, 0], d[:, 1, 0] - d[:, 0, 1]], axis=1)
+        out["attitude_nees"] = np.array([e @ np.linalg.solve(c, e) for e, c in zip(th, est.attitude_cov[ok])])
     return out
 
 
@@ -87,9 +94,11 @@ def summarize(err_ekf, err_dr, outages, flight_end=None):
                  rms_velocity_mps=float(np.sqrt(np.mean(e["vel"] ** 2))), max_velocity_mps=float(e["vel"].max()),
                  rms_attitude_deg=float(np.sqrt(np.mean(e["att"] ** 2))), max_attitude_deg=float(e["att"].max()),
                  final_position_m=float(e["pos"][-1]))
+        lo, hi = CHI2_3DOF_95
         if "nees" in e:
-            lo, hi = CHI2_3DOF_95
             r["nees_fraction_in_95"] = float(np.mean((e["nees"] > lo) & (e["nees"] < hi)))
+        if "attitude_nees" in e:
+            r["attitude_nees_fraction_in_95"] = float(np.mean((e["attitude_nees"] > lo) & (e["attitude_nees"] < hi)))
         rows[name] = r
     ends = []
     for start, end in outages:
@@ -102,11 +111,12 @@ def summarize(err_ekf, err_dr, outages, flight_end=None):
 
 
 def format_table(rows) -> str:
-    lines = ["| solution | RMS / max position [m] | RMS / max velocity [m/s] | RMS / max attitude [deg] | NEES in 95 % |",
-             "| --- | --- | --- | --- | --- |"]
+    lines = ["| solution | RMS / max position [m] | RMS / max velocity [m/s] | RMS / max attitude [deg] | NEES in 95 %: "
+             "position / attitude |", "| --- | --- | --- | --- | --- |"]
     for name in ("ekf", "dead_reckoning"):
         r = rows[name]
-        nees = f"{100 * r['nees_fraction_in_95']:.1f} %" if "nees_fraction_in_95" in r else "-"
+        nees = (f"{100 * r['nees_fraction_in_95']:.1f} % / {100 * r['attitude_nees_fraction_in_95']:.1f} %"
+                if "nees_fraction_in_95" in r else "-")
         lines.append(f"| {name} | {r['rms_position_m']:.3g} / {r['max_position_m']:.3g} | "
                      f"{r['rms_velocity_mps']:.3g} / {r['max_velocity_mps']:.3g} | "
                      f"{r['rms_attitude_deg']:.3g} / {r['max_attitude_deg']:.3g} | {nees} |")

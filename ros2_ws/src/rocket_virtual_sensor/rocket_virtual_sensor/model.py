@@ -99,7 +99,8 @@ class NavOdometry:
     orientation_flu_enu: tuple
     velocity_flu: tuple
     pose_covariance: tuple         # 6 x 6 row-major (x, y, z, rot x, rot y, rot z) in map (ENU)
-    twist_covariance: tuple        # 6 x 6 row-major, linear part in base_link
+    twist_covariance: tuple        # 6 x 6 row-major, in base_link
+    angular_velocity_flu: tuple = (0.0, 0.0, 0.0)    # rad/s, relative to the Earth, in base_link
 
 
 class LocalFrame:
@@ -134,10 +135,12 @@ class LocalFrame:
             pose = np.zeros((6, 6))
             pose[:3, :3] = r @ cov[:3, :3] @ r.T
             pose[3:, 3:] = r @ np.array(est.cov_att).reshape(3, 3) @ r.T
-            twist = np.zeros((6, 6))                 # angular rates are not estimated: zero block
+            twist = np.zeros((6, 6))
             twist[:3, :3] = c.T @ cov[3:, 3:] @ c
+            twist[3:, 3:] = np.array(est.cov_omega).reshape(3, 3)
         return NavOdometry(est.t, est.source, tuple(self.position_enu(est.position_ecef)),
-                           self.orientation_flu_enu(c), tuple(v_body), tuple(pose.ravel()), tuple(twist.ravel()))
+                           self.orientation_flu_enu(c), tuple(v_body), tuple(pose.ravel()), tuple(twist.ravel()),
+                           tuple(est.omega_body))
 
 
 @dataclass(frozen=True)

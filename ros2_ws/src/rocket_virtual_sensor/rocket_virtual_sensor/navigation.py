@@ -6,10 +6,13 @@ the gyro less the Earth rate, velocity from the specific force, WGS-84 J2 gravit
 centrifugal and Coriolis terms. Both start from the surveyed pad: the launch site, at rest,
 and the rail's attitude with an alignment error drawn once (``initial_attitude_sigma_deg``).
 
-The EKF (21 error states: position, velocity, attitude, accelerometer bias, accelerometer
-scale factors and cross-axis terms, gyro bias) fuses
-- the magnetometer against the WMM2025 field at the estimated position (attitude), the
-  installation's unknown hard and soft iron as measurement noise;
+The EKF (24 error states: position, velocity, attitude, accelerometer bias, accelerometer
+scale factors and cross-axis terms, gyro bias, magnetometer bias) fuses
+- the magnetometer against the WMM2025 field at the estimated position (attitude), with the
+  installation's unknown hard and soft iron as a bias state (2 uT + 2 % of the field a priori,
+  drifting as the body turns in the field): a constant error taken as white noise at 50 Hz made
+  the filter sure of an attitude the bias had pulled 3 deg off (6.6 % of the attitude errors
+  inside their 95 % band);
 - GNSS position and velocity, each compared with the estimate at its measurement time
   (the fix arrives ``latency_s`` late; the filter keeps a short history of its own states);
 - barometric height (US76 inverse, lag-compensated with the estimated climb rate; the lag's
@@ -38,6 +41,9 @@ from .model import LocalFrame, every_steps
 from .strapdown import I3, Strapdown, cross3, matmul3, orthonormalize, rotvec_to_dcm, skew
 
 ENU_TO_NED = LocalFrame.NED_TO_ENU          # the axis swap is its own inverse
+# the magnetometer bias random walk reaches the soft-iron share of the field in this time: 100 s gave a consistent
+# but looser attitude (RMS 3.2 deg), 1000 s a tighter but over-confident one (49.7 % of NEES in band); README
+MAG_BIAS_TIME_S = 300.0
 
 
 def sf_jacobian(f):
@@ -74,6 +80,8 @@ class NavEstimate:
     c_be: tuple                     # body (IMU, FLU) -> ECEF, row-major 3 x 3
     cov_pv_ecef: tuple              # 6 x 6 position/velocity covariance (ECEF), row-major; NaN for DR
     cov_att: tuple                  # 3 x 3 attitude error covariance (ECEF axes)
+    omega_body: tuple = (0.0, 0.0, 0.0)     # angular velocity relative to the Earth, body FLU [rad/s]
+    cov_omega: tuple = (math.nan,) * 9      # its 3 x 3 covariance (body FLU); NaN for dead reckoning
 
 
 class Navigator:
@@ -90,7 +98,7 @@ class Navigator:
     rng : numpy Generator for the alignment error
     """
 
-    N = 21
+    N = 24
 
     def __init__(self, sensors, dt, earth, pad, rng, model_specific_force=None, lever=None, field_ned=None):
         s = sensors
@@ -99,6 +107,7 @@ class Navigator:
         self.every = every_steps(s.navigation.rate_hz, dt)
         self.model_f = model_specific_force if s.navigation.use_model else None
         self.range_a = s.imu.accel.range
+        self.gyro, self.rate_hz = s.imu.gyro, s.imu.rate_hz
         ac, gc = s.imu.accel, s.imu.gyro
         k = s.navigation.process_noise_scale
         self.q_a = (k * ac.noise_density) ** 2 + (ac.bias_instability / 10.0) ** 2
@@ -109,6 +118,14 @@ class Navigator:
         self.q_bg = (2 * (gc.bias_instability / GM_ALLAN_PEAK) ** 2 / gc.bias_correlation_time_s + gc.bias_random_walk ** 2
                      + (gc.g_sensitivity * 20.0) ** 2)
         self.q_sf = (1e-4) ** 2
+        # the magnetometer's installation error (hard iron, and soft iron times the field): a bias a priori
+        # 2 uT + 2 % of the field per axis; the soft-iron part changes as the body turns in the field
+        b_pad = 0.0
+        if field_ned is not None:
+            lat, lon, h = frames.ecef_to_geodetic(*pad[0])
+            b_pad = float(np.linalg.norm(field_ned(math.degrees(lat), math.degrees(lon), h)))
+        self.sig_bm = 2e-6 + 0.02 * b_pad
+        self.q_bm = (0.02 * b_pad) ** 2 / MAG_BIAS_TIME_S
         p0, c0 = np.array(pad[0], dtype=float), np.array(pad[1], dtype=float)
         sig_att = math.radians(s.navigation.initial_attitude_sigma_deg)
         err = rng.normal(0.0, sig_att, 3)
@@ -126,6 +143,8 @@ class Navigator:
         P[12:15, 12:15] = np.eye(3) * max(max(abs(v) for v in ac.scale_factor_ppm) * 1e-6, 1e-4) ** 2
         P[15:18, 15:18] = np.eye(3) * max(max(abs(v) for v in ac.misalignment_mrad) * 1e-3, 1e-4) ** 2
         P[18:21, 18:21] = np.eye(3) * max(gc.bias_turn_on_sigma, 1e-6) ** 2
+        P[21:24, 21:24] = np.eye(3) * max(self.sig_bm, 1e-9) ** 2
+        self.bm = np.zeros(3)              # magnetometer bias [T], body FLU
         self.P = P
         # (t, p, v) of the EKF's nominal state over the GNSS latency and a margin
         self.history = deque(maxlen=int(s.gnss.latency_s / dt) + 5)
@@ -137,7 +156,7 @@ class Navigator:
         self._f_const[6:9, 6:9] = -skew(self.ekf.w_ie)
         self._q_rate = np.zeros(self.N)          # process noise per second on P's diagonal
         self._q_rate[3:6], self._q_rate[6:9], self._q_rate[9:12] = self.q_a, self.q_g, self.q_ba
-        self._q_rate[12:18], self._q_rate[18:21] = self.q_sf, self.q_bg
+        self._q_rate[12:18], self._q_rate[18:21], self._q_rate[21:24] = self.q_sf, self.q_bg, self.q_bm
         self.gnss_var = (s.gnss.horizontal_sigma_m ** 2, s.gnss.vertical_sigma_m ** 2, s.gnss.velocity_sigma_mps ** 2)
         self.baro_cfg = s.baro
         self._baro_table = None
@@ -224,6 +243,7 @@ class Navigator:
         self.ba = self.ba + dx[9:12]
         self.sm = self.sm + dx[12:18]
         self.bg = self.bg + dx[18:21]
+        self.bm = self.bm + dx[21:24]
 
     def _remember(self, t):
         """Store the EKF's nominal (t, p, v), less the corrections made so far (they are added back on reading)."""
@@ -304,17 +324,35 @@ class Navigator:
 
     # ------------------------------------------------------------------ per exchange step
     def _mag(self, m):
-        """Magnetometer: the WMM field at the estimated position, rotated into the body; the unknown
-        hard- and soft-iron of the installation enter as 2 uT + 2 % of the field per axis."""
+        """Magnetometer: the WMM field at the estimated position, rotated into the body, plus the
+        estimated installation bias (hard and soft iron, a state); the sensor's own noise as white."""
         e = self.ekf
         lat, lon, h = frames.ecef_to_geodetic(*e.p)
         b_ned = self.field_ned(math.degrees(lat), math.degrees(lon), h)
         b_e = np.array(frames.dcm_ned_to_ecef(lat, lon)) @ b_ned
-        pred = e.c.T @ b_e
+        pred = e.c.T @ b_e + self.bm
         H = np.zeros((3, self.N))
         H[:, 6:9] = e.c.T @ skew(b_e)
-        var = m.variance + (2e-6 + 0.02 * float(np.linalg.norm(b_e))) ** 2
-        self._update(np.array(m.field_t) - pred, H, np.eye(3) * var)
+        H[:, 21:24] = I3
+        self._update(np.array(m.field_t) - pred, H, np.eye(3) * m.variance)
+
+    def _rate(self):
+        """(angular velocity relative to the Earth in the body, its covariance) from the last gyro sample less
+        the estimated bias and the Earth's rate: the bias's variance, the sample's white noise and quantisation,
+        and what the filter does not estimate: the scale factor and cross-axis terms on the rate read and the
+        g-sensitivity on the specific force (the configured values)."""
+        w = self.w_last
+        w_ie_b = self.ekf.c.T @ self.ekf.w_ie
+        omega = tuple(float(w[i] - w_ie_b[i]) for i in range(3))
+        g = self.gyro
+        var = g.noise_density ** 2 * self.rate_hz + (2 * g.range / 2 ** g.resolution_bits) ** 2 / 12.0
+        mis = math.sqrt(sum(m * m for m in g.misalignment_mrad)) * 1e-3
+        norm = math.sqrt(sum(x * x for x in w))
+        var += (mis * norm) ** 2 + (g.g_sensitivity * self.f_last) ** 2     # cross-axis, g-sensitivity
+        cov = self.P[18:21, 18:21].copy()
+        for i in range(3):
+            cov[i, i] += var + (abs(g.scale_factor_ppm[i]) * 1e-6 * w[i]) ** 2
+        return omega, tuple(cov.ravel())
 
     def step(self, k, t, imu, gnss, baro, mag=None):
         if imu:
@@ -345,8 +383,9 @@ class Navigator:
         J[0:3, 0:3] = np.eye(3)
         J[0:3, 6:9] = -skew(r)
         J[3:6, 3:6] = np.eye(3)
+        omega, cov_omega = self._rate()
         ekf = NavEstimate(t, "ekf", tuple(p_cg), tuple(v_cg), tuple(self.ekf.c.ravel()),
-                          tuple((J @ P @ J.T).ravel()), tuple(P[6:9, 6:9].ravel()))
+                          tuple((J @ P @ J.T).ravel()), tuple(P[6:9, 6:9].ravel()), omega, cov_omega)
         nan = (math.nan,) * 36
         pd, vd, _ = self._cg(t, self.dr.p, self.dr.v, self.dr.c)
         dr = NavEstimate(t, "dead_reckoning", tuple(pd), tuple(vd), tuple(self.dr.c.ravel()),

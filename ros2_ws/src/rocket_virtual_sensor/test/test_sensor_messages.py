@@ -100,6 +100,8 @@ def test_baro_mag_and_navigation_messages():
     assert m.magnetic_field.z == -5.5e-5 and m.magnetic_field_covariance[4] == 1e-13
     cov = tuple(float(i == j) * (i + 1) for i in range(6) for j in range(6))
     o = deserialize_message(sc.nav_to_cdr(NavOdometry(2.0, "ekf", (1.0, 2.0, 3.0), (1.0, 0.0, 0.0, 0.0),
-                                                      (5.0, 0.0, 0.0), cov, cov)), Odometry)
+                                                      (5.0, 0.0, 0.0), cov, cov, (0.1, -0.2, 0.3))), Odometry)
     assert (o.header.frame_id, o.child_frame_id) == ("map", "base_link")
     assert o.pose.covariance[7] == 2.0 and o.twist.covariance[35] == 6.0
+    w = o.twist.twist.angular
+    assert (w.x, w.y, w.z) == (0.1, -0.2, 0.3)
