@@ -135,6 +135,12 @@ def test_same_seed_gives_identical_payloads(tmp_path):
     for topic in sent:
         assert f"foreign publisher on {topic}: node '/intruder' (not a producer of this run)" in "\n".join(
             res.warnings), res.warnings
+    # and counted: the launcher's own reader in the default partition heard them, the recording does not hold them
+    line = next(w for w in res.warnings if w.startswith("foreign messages ignored"))
+    counted = dict((t, int(n)) for t, n in re.findall(r"(/[\w/]+) (\d+)", line))
+    assert set(counted) == set(sent), line
+    for topic, n in counted.items():
+        assert 0 < n <= sent[topic], (topic, n, sent[topic])
     assert runs[0].keys() == runs[1].keys()
     for topic in runs[0]:
         a = sorted(runs[0][topic])

@@ -32,6 +32,7 @@ from rocket_core.pacing import parse_progress
 from rocket_core.schedule import EXECUTABLES, PARTICIPANTS, TOPICS, critical_path
 
 from . import domain_probe, isolation, mcap_io, shm
+from .foreign_count import ForeignCounter, foreign_messages
 
 # signals that stop a run cleanly (the graph stopped, the recording closed, the summary written), with the
 # shell's exit code for each (128 + the signal number): Ctrl-C, `docker stop` / systemd / CI, a closed terminal
@@ -221,6 +222,19 @@ REFUSED_LINE = re.compile(r"\]: \w+: (refused input: .*)$")
 FOREIGN_LINE = re.compile(r"\]: (foreign publisher on .*)$")
 
 
+def foreign_summary(counter, mcap_path) -> str:
+    """The summary's line of the foreign messages counted (rocket_bringup.foreign_count)."""
+    if counter.error is not None:
+        return f"foreign messages: not counted ({counter.error!r})"
+    try:
+        n = foreign_messages(counter.heard, mcap_path)
+    except Exception as exc:  # noqa: BLE001 - a recording that cannot be read back: said, not fatal here
+        return f"foreign messages: not counted (the recording did not read back: {exc})"
+    listed = ", ".join(f"{t} {k}" for t, k in n.items() if k)
+    return (f"foreign messages ignored (not delivered to the run's nodes, not recorded), counted from "
+            f"{counter.since_s:.1f} s into the run, at least: {listed or 'none'}")
+
+
 def all_matches(log: Path, pattern) -> list:
     """The first group of every line of a node's log that matches ``pattern``."""
     try:
@@ -369,6 +383,7 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
         interrupted["flag"] = signum
     old = {s: signal.signal(s, on_stop) for s in STOP_SIGNALS}
     code, message, failed = 0, "flight completed", ""
+    counter = None
     try:
         graph.start()
         polls = 0
@@ -377,6 +392,9 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
             polls += 1
             if polls % 20 == 0:          # every second: the nodes' shared-memory files (removed if they die)
                 graph.note_shm()
+                if counter is None and all_matches(graph.log_dir / "recorder.log", FOREIGN_LINE):
+                    # a foreign writer on the run's topics: count what it sends (rocket_bringup.foreign_count)
+                    counter = ForeignCounter(domain, time.monotonic() - t0)
             if view is not None:
                 view.poll()
             if interrupted["flag"] is not None:
@@ -419,9 +437,13 @@ def run_graph(config_path, name: str | None = None, runs_dir: str | None = None,
     # writers on the run's topics that were not the run's (none reached it): the summary says so
     foreign = all_matches(graph.log_dir / "recorder.log", FOREIGN_LINE)
     warnings = tuple(warnings) + tuple(dict.fromkeys(foreign))
+    if counter is not None:
+        counter.stop()
     if mcap_path.exists() and not mcap_io.is_complete(mcap_path):
         kept = mcap_io.recover(mcap_path, custom_data={"ros_domain_id": str(domain)})
         message += f"\n  recorder did not close {mcap_path}; recovered {kept} complete messages"
+    if counter is not None and mcap_path.exists():
+        warnings += (foreign_summary(counter, mcap_path),)
     return GraphResult(code, run_dir, mcap_path, message, failed, time.monotonic() - t0, domain, warnings)
 
 
