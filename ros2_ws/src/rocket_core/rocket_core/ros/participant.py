@@ -37,7 +37,7 @@ EXIT_OK, EXIT_CONFIG, EXIT_TIMEOUT, EXIT_ERROR = 0, 2, 3, 1
 WATCH_S = 0.05
 GC_THRESHOLD = 20000          # allocations between young-generation collections (Python's default: 700)
 BACKSTOP_MARGIN_S = 3.0
-SETTLE_S = 0.5                # how long a run waits at start for discovered subscribers beyond its own to match
+SETTLE_S = 3.0                # how long a run waits at start for discovered subscribers beyond its own to match
 
 
 def load_node_config(node: Node):
