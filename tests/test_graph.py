@@ -169,7 +169,7 @@ def test_same_seed_gives_identical_payloads(tmp_path):
 
 
 # ---------------------------------------------------------------------------- faults
-INTRUDED = ("state", "environment", "aero_loads", "recovery_loads", "sensor_ack", "recorder_ack")
+from rocket_bringup.foreign_count import LOCKSTEP_KEYS as INTRUDED  # noqa: E402 - every lockstep topic
 
 
 def start_intruder(out: Path, domain: int, topics=INTRUDED, profiles: Path | None = None):

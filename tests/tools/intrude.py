@@ -19,9 +19,9 @@ from rocket_msgs.msg import RunStatus
 
 from rocket_core.ros.participant import msg_class
 from rocket_core.ros.qos import topic_profile
+from rocket_bringup.foreign_count import LOCKSTEP_KEYS as LOCKSTEP
 from rocket_core.schedule import TOPICS
 
-LOCKSTEP = ("state", "environment", "aero_loads", "recovery_loads", "sensor_ack", "recorder_ack")
 KINDS = ("nan", "huge", "ahead", "again", "negative_stamp")
 
 

@@ -35,9 +35,9 @@ def domain_in_use(domain_id: int) -> bool:
     return False
 
 
-def node_names(domain_id: int, wait_s: float = PROBE_S, stop_at=(), discovery_range: str = "LOCALHOST") -> list:
-    """Names of the nodes discovered on `domain_id` within `wait_s` (this probe's own left out); returns early
-    once any of `stop_at` is seen."""
+def join_domain(domain_id: int, discovery_range: str = "LOCALHOST"):
+    """An rclpy context of the launcher's own on `domain_id`, with the nodes' discovery settings and no signal
+    handlers (the launcher's own handle SIGINT / SIGTERM); the caller shuts it down."""
     import rclpy
     from rclpy.signals import SignalHandlerOptions
     ctx = rclpy.context.Context()
@@ -48,6 +48,14 @@ def node_names(domain_id: int, wait_s: float = PROBE_S, stop_at=(), discovery_ra
     finally:
         if had is None:
             os.environ.pop("ROS_AUTOMATIC_DISCOVERY_RANGE", None)
+    return ctx
+
+
+def node_names(domain_id: int, wait_s: float = PROBE_S, stop_at=(), discovery_range: str = "LOCALHOST") -> list:
+    """Names of the nodes discovered on `domain_id` within `wait_s` (this probe's own left out); returns early
+    once any of `stop_at` is seen."""
+    import rclpy
+    ctx = join_domain(domain_id, discovery_range)
     try:
         node = rclpy.create_node("rocket_twin_domain_probe", context=ctx, start_parameter_services=False,
                                  enable_rosout=False)

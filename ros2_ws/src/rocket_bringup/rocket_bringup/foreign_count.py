@@ -14,7 +14,9 @@ import threading
 import time
 from collections import Counter
 
-LOCKSTEP_KEYS = ("state", "environment", "aero_loads", "recovery_loads", "sensor_ack", "recorder_ack")
+from rocket_core.schedule import TOPICS
+
+LOCKSTEP_KEYS = tuple(k for k, t in TOPICS.items() if t.qos == "lockstep")     # the lockstep protocol's topics
 
 
 def _key(data) -> int:
@@ -41,12 +43,10 @@ class ForeignCounter:
         try:
             import rclpy
             from rclpy.executors import SingleThreadedExecutor
-            from rclpy.signals import SignalHandlerOptions
             from rocket_core.ros.participant import msg_class
             from rocket_core.ros.qos import topic_profile
-            from rocket_core.schedule import TOPICS
-            ctx = rclpy.context.Context()
-            rclpy.init(context=ctx, domain_id=self.domain_id, signal_handler_options=SignalHandlerOptions.NO)
+            from .domain_probe import join_domain
+            ctx = join_domain(self.domain_id)
             try:
                 node = rclpy.create_node("rocket_twin_foreign_count", context=ctx, start_parameter_services=False,
                                          enable_rosout=False)
