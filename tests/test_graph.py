@@ -111,24 +111,45 @@ def test_graph_equals_in_process_runner(nominal_flight, nominal_inprocess):
         np.testing.assert_allclose(a.state, b.state, rtol=1e-9, atol=1e-12)
 
 
-def test_same_seed_gives_identical_payloads(tmp_path):
-    cfg = derived_config(Path(__file__).parents[1] / "ros2_ws/src/rocket_bringup/config/ad_astra_ii.yaml",
-                         tmp_path / "short.yaml", {"mission.max_time_s": 9.0, "mission.name": "det",
-                                                   "mission.pad_hold_s": 1.0,
-                                                   "environment.turbulence.enabled": True,
-                                                   "environment.gust.enabled": True})
-    runs = []
+@pytest.fixture(scope="module")
+def seeded(short_dataset, tmp_path_factory):
+    """Flight 1 of the shared dataset (9 s, a 1 s pad hold, turbulence and gust) flown twice through the graph:
+    the first run watched by the live viewer, the second with a foreign sender and a frozen live viewer on its
+    domain."""
+    _, data, _ = short_dataset
+    cfg = data.folder / "flight_0001" / "config.yaml"
+    tmp = tmp_path_factory.mktemp("seeded")
+    runs, results = [], []
     for i in range(2):
-        intruder = None
-        if i == 1:      # a foreign node on the second run's domain sends bad messages on every lockstep topic
-            intruder = start_intruder(tmp_path / "sent.json", 161 + i)
+        intruder = viewer = None
+        if i == 0:      # the live viewer watches the first run (and changes nothing: the payloads below)
+            viewer = start_viewer(cfg, tmp / "live.rrd", 161)
+        if i == 1:      # a foreign node on the second run's domain sends bad messages on every lockstep topic,
+            intruder = start_intruder(tmp / "sent.json", 161 + i)
+            # and a live viewer that freezes (SIGSTOP) once it has joined: it is not on the lockstep's path
+            frozen = start_viewer(cfg, tmp / "frozen.rrd", 161 + i)
+            frozen.send_signal(signal.SIGSTOP)
         try:
-            res = run_graph(cfg, name=f"det{i}", runs_dir=str(tmp_path / "runs"), domain_id=161 + i, quiet=True)
+            res = run_graph(cfg, name=f"det{i}", runs_dir=str(tmp / "runs"), domain_id=161 + i, quiet=True)
         finally:
             if intruder is not None:
                 intruder.wait(timeout=20)
+                frozen.send_signal(signal.SIGCONT)
+                frozen.send_signal(signal.SIGINT)
+                frozen.wait(timeout=30)
+            if viewer is not None:
+                live = (viewer, viewer.communicate(timeout=30))
+        results.append(res)
+        runs.append(read_all(res.mcap) if res.code == 0 else None)
+    return dict(cfg=cfg, tmp=tmp, runs=runs, results=results, live=live, frozen=frozen.returncode)
+
+
+def test_same_seed_gives_identical_payloads(seeded):
+    """The same inputs twice: every topic's payloads identical, though a foreign sender and a frozen live viewer
+    were on the second run's domain and the live viewer on the first's."""
+    for res in seeded["results"]:
         assert res.code == 0, res.message
-        runs.append(read_all(res.mcap))
+    runs, res, cfg, tmp_path = seeded["runs"], seeded["results"][1], seeded["cfg"], seeded["tmp"]
     # none of its messages reached the run (its DDS partition) nor the recording; the summary names it
     sent = json.loads((tmp_path / "sent.json").read_text())
     assert set(sent) == {TOPICS[k].name for k in INTRUDED} and min(sent.values()) >= 20, sent
@@ -168,8 +189,49 @@ def test_same_seed_gives_identical_payloads(tmp_path):
         assert tuple(g.turbulence_body_mps) == r.turbulence_body and tuple(g.gust_body_mps) == r.gust_body
 
 
+def test_the_live_viewer_shows_every_step_of_the_run_it_watched(seeded):
+    """`rocket-twin watch --save`: it ended with the run, and its .rrd (read with Rerun's own reader) holds every
+    entity of the recorded view and the vehicle's pose at every step the run recorded. The frozen one was
+    interrupted (Ctrl-C) and closed its file."""
+    import rerun as rr
+    from rocket_bringup.view import ENTITIES
+    viewer, (out, err) = seeded["live"]
+    assert viewer.returncode == 0 and "the run finished" in out, (out, err)
+    entities, poses = set(), []
+    for chunk in rr.chunk.RrdReader(str(seeded["tmp"] / "live.rrd")).stream():
+        entities.add(chunk.entity_path)
+        if chunk.entity_path == "/world/vehicle" and not chunk.is_static:
+            poses += chunk.to_record_batch().column("sim_time").cast("int64").to_pylist()
+    assert {"/" + e for e in ENTITIES} <= entities, entities
+    truth = seeded["runs"][0]["/ground_truth/odom"]
+    assert sorted(round(t * 1e-6) for t in poses) == sorted(round(t * 1e-6) for t, _ in truth)
+    assert seeded["frozen"] == 130
+
+
+def test_a_dataset_flight_is_what_the_graph_records_for_its_inputs(seeded, short_dataset):
+    """Flight 1 of a dataset and the graph run of its config: every dataset topic holds the same messages (bytes
+    and log times) in both recordings."""
+    from collections import Counter
+    from rocket_bringup import dataset
+    _, data, _ = short_dataset
+    flight = dataset.read_flight(data.folder / "flight_0001" / "det_0001.mcap")
+    graph = dataset.read_flight(seeded["results"][0].mcap)
+    assert set(flight) == {TOPICS[k].name for k in dataset.TOPIC_KEYS}
+    for topic, msgs in flight.items():
+        assert Counter(graph[topic]) == Counter(msgs), topic
+
+
 # ---------------------------------------------------------------------------- faults
 from rocket_bringup.foreign_count import LOCKSTEP_KEYS as INTRUDED  # noqa: E402 - every lockstep topic
+
+
+def start_viewer(cfg: Path, rrd: Path, domain: int):
+    """`rocket-twin watch --save` on a run's domain, started before the run (back once it is listening)."""
+    p = subprocess.Popen([sys.executable, "-m", "rocket_bringup.cli", "watch", "--config", str(cfg), "--save",
+                          str(rrd), "--domain-id", str(domain)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True)
+    assert p.stdout.readline().startswith("watching ROS domain"), p.stderr.read()
+    return p
 
 
 def start_intruder(out: Path, domain: int, topics=INTRUDED, profiles: Path | None = None):

@@ -59,7 +59,8 @@ def test_nominal_batch_flight_equals_the_in_process_runner(rigid_cfg, nominal_in
     from rocket_bringup.inprocess import run_inprocess
     ref = run_inprocess(rigid_cfg, sensors=False)
     s = summarize(ref)
-    out = BatchModel(rigid_cfg).run(BatchModel(rigid_cfg).nominal_draws(1))
+    m = BatchModel(rigid_cfg)
+    out = m.run(m.nominal_draws(1))
     got = results_table(out)
     assert got["status"][0] == OK
     for key in ("apogee_m", "apogee_time_s", "max_speed_mps", "max_mach", "max_dynamic_pressure_pa",

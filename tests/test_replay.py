@@ -88,16 +88,17 @@ def _index(raw: bytes) -> float:
 
 def test_replay_at_rate_0_and_10_gives_the_recorded_bytes_and_leaves_the_lockstep_out(recording):
     """Rate 0 (as fast as the reliable subscriber acknowledges) and rate 10: the subscriber gets every recorded
-    message, payload bytes and order, on /imu/data and /clock; the graph's /lockstep/* topics are not
-    replayed unless asked."""
+    message, payload bytes and order, on /imu/data and /clock (left out at rate 10 with --exclude); the graph's
+    /lockstep/* topics are not replayed unless asked."""
     topics = {"/imu/data": "sensor_msgs/msg/Imu", "/clock": "rosgraph_msgs/msg/Clock",
               "/lockstep/sensor_ack": "rocket_msgs/msg/StepAck"}
-    for args, domain in ((["--rate", "0"], 141), (["--rate", "10"], 142)):
+    for args, domain in ((["--rate", "0"], 141), (["--rate", "10", "--exclude", "/clock"], 142)):
         code, out, err, got = replay_to_probe(recording, args, topics, domain)
         assert code == 0, err
-        assert f"replayed {2 * N} messages on 2 topics" in out
+        excluded = "--exclude" in args
+        assert f"replayed {N if excluded else 2 * N} messages on {1 if excluded else 2} topics" in out
         assert got["/imu/data"] == _recorded(recording, "/imu/data"), args
-        assert got["/clock"] == _recorded(recording, "/clock")
+        assert got["/clock"] == ([] if excluded else _recorded(recording, "/clock"))
         assert got["/lockstep/sensor_ack"] == []
 
 
@@ -150,3 +151,96 @@ def test_a_recording_cut_in_the_middle_replays_what_it_holds_and_says_so(recordi
     assert code == 1 and "the file is cut short" in err and "Traceback" not in err
     idx = [_index(b) for b in got["/imu/data"]]
     assert 20 < len(idx) < N and idx == [float(k) for k in range(len(idx))]
+
+
+def test_pause_step_and_resume_from_the_terminal(recording):
+    """At rate 1, keys on a real terminal (a pty): space pauses (nothing more arrives), s publishes the next
+    instant of the recording (its /clock and /imu/data of one log time), space resumes; in the end the
+    subscriber has every recorded message, in order, as without the pause."""
+    import pty
+
+    import rclpy
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    from rocket_core.ros.participant import msg_class
+    topics = {"/imu/data": "sensor_msgs/msg/Imu", "/clock": "rosgraph_msgs/msg/Clock"}
+    domain = 145
+    ctx = rclpy.context.Context()
+    rclpy.init(context=ctx, domain_id=domain)
+    got = {t: [] for t in topics}
+    master, slave = pty.openpty()
+    proc = None
+    try:
+        node = rclpy.create_node("replay_probe", context=ctx)
+        for topic, type_name in topics.items():
+            node.create_subscription(msg_class(type_name), topic, lambda b, t=topic: got[t].append(bytes(b)),
+                                     QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE), raw=True)
+        ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
+        ex.add_node(node)
+        proc = subprocess.Popen([sys.executable, "-m", "rocket_bringup.cli", "replay", str(recording), "--rate", "1"],
+                                env=dict(os.environ, ROS_DOMAIN_ID=str(domain)), stdin=slave,
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+        def spin(seconds):
+            t0 = time.monotonic()
+            while time.monotonic() - t0 < seconds:
+                ex.spin_once(timeout_sec=0.01)
+        t0 = time.monotonic()
+        while len(got["/imu/data"]) < 30 and time.monotonic() - t0 < 40:
+            ex.spin_once(timeout_sec=0.01)
+        os.write(master, b" ")
+        spin(0.5)
+        paused = {t: len(v) for t, v in got.items()}
+        spin(1.0)
+        assert {t: len(v) for t, v in got.items()} == paused            # held: nothing published
+        assert paused["/imu/data"] < N - 50
+        os.write(master, b"s")
+        spin(0.5)
+        assert {t: len(v) for t, v in got.items()} == {t: n + 1 for t, n in paused.items()}   # one instant
+        assert _index(got["/imu/data"][-1]) == float(paused["/imu/data"])
+        os.write(master, b" ")
+        while proc.poll() is None and time.monotonic() - t0 < 60:
+            ex.spin_once(timeout_sec=0.01)
+        spin(0.3)
+        out, err = proc.communicate(timeout=30)
+    finally:
+        if proc is not None and proc.poll() is None:     # a failed assertion above: no replay left paused
+            proc.kill()
+        os.close(master)
+        os.close(slave)
+        rclpy.try_shutdown(context=ctx)
+    assert proc.returncode == 0, err
+    assert "paused at t = " in err and "playing from t = " in err
+    assert got["/imu/data"] == _recorded(recording, "/imu/data") and got["/clock"] == _recorded(recording, "/clock")
+
+
+def test_the_keys_pause_step_and_stop():
+    """The controls' logic on its own: a step lets one instant through (every message of its log time), then
+    holds again; q stops."""
+    import threading
+
+    from rocket_bringup.replay import Controls, Stop
+    c = Controls(say=lambda text: None)
+    assert c.gate(0) == 0.0
+    c.key(" ")
+    released = []
+
+    def player():
+        try:
+            for t in (10, 20, 20, 30):
+                c.gate(t)
+                released.append(t)
+        except Stop:
+            released.append("stop")
+    th = threading.Thread(target=player)
+    th.start()
+    time.sleep(0.3)
+    assert released == []
+    c.key("s")
+    time.sleep(0.3)
+    assert released == [10]
+    c.key("s")
+    time.sleep(0.3)
+    assert released == [10, 20, 20]             # the instant at 20 holds two messages
+    c.key("q")
+    th.join(timeout=2)
+    assert released == [10, 20, 20, "stop"]

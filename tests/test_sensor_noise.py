@@ -7,6 +7,11 @@ from rocket_bringup.inprocess import Models
 
 
 def imu_record(cfg, steps=2000):
+    """The IMU's specific-force samples at rest on the rail (the navigation filter off: it does not touch them,
+    and costs twice the IMU)."""
+    s = cfg.sensors
+    cfg = cfg.model_copy(update={"sensors": s.model_copy(update={
+        "navigation": s.navigation.model_copy(update={"enabled": False})})})
     m = Models(cfg)
     vs = m.dynamics.observe(m.dynamics.initial_state())
     out = []

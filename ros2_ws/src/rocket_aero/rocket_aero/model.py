@@ -42,10 +42,14 @@ class AeroModel:
         """The aero model of a mission: the database it names (generated with the mass model when
         'generated') unless one is given."""
         db = database if database is not None else build_database(cfg, mass_model)
-        return cls(cfg.aero, cfg.vehicle.length_m, db)
+        return cls(cfg.aero, cfg.vehicle.length_m, db, cfg.perturbation)
 
-    def __init__(self, aero_cfg, length_m: float, database):
+    def __init__(self, aero_cfg, length_m: float, database, perturbation=None):
         self.db = database
+        # a dispersed vehicle (the config's ``perturbation``): the coefficient set as the Monte Carlo disperses it
+        pt = perturbation
+        self.dispersion = None if pt is None or pt.nominal else (pt.drag_factor, pt.normal_force_factor,
+                                                                  pt.cg_factor - 1.0)
         self.lookup = CoefficientLookup(self.db)
         self.length = length_m
         self.rel_rough = aero_cfg.surface_roughness_m / self.length
@@ -60,22 +64,31 @@ class AeroModel:
         v, i = self.lookup.values, self.lookup.index
         return friction_increment(v, i, self.rel_rough, self.reynolds, mach, reynolds)
 
-    def coefficients(self, mach, alpha, beta, mass, power_on, reynolds=0.0):
-        return coefficient_set(*self.kernel_params(), mach, alpha, beta, mass, power_on, reynolds)
+    def coefficients(self, mach, alpha, beta, mass, power_on, reynolds=0.0, x_cg=None):
+        """The coefficient set at a flight condition; x_cg [m from the nose], the vehicle's CG there, is needed
+        only where the CG is dispersed (the moments are moved from it to the dispersed one)."""
+        c = coefficient_set(*self.kernel_params(), mach, alpha, beta, mass, power_on, reynolds)
+        if self.dispersion is None:
+            return c
+        f_cd, f_cn, dcg = self.dispersion
+        if dcg and x_cg is None:
+            raise ValueError("AeroModel.coefficients: the CG is dispersed (perturbation.cg_factor), so x_cg is needed")
+        return disperse_coefficients(c, f_cd, f_cn, x_cg * dcg / self.db.d_ref if dcg else 0.0)
 
-    def evaluate(self, v_air_body, omega_body, mass, thrust, env):
+    def evaluate(self, v_air_body, omega_body, mass, thrust, env, x_cg=None):
         """(force, moment, coefficients, airspeed, q) for an air-relative velocity in body FRD."""
         speed, alpha, beta = incidence(v_air_body)
         mach = speed / env.speed_of_sound if env.speed_of_sound > 0 else 0.0
         re = env.density * speed * self.length / env.viscosity if env.viscosity > 0 else 0.0
-        c = self.coefficients(mach, alpha, beta, mass, thrust > 0.0, re)
+        c = self.coefficients(mach, alpha, beta, mass, thrust > 0.0, re, x_cg)
         f, m = aero_loads(c, v_air_body, omega_body, env.density)
         return f, m, c, speed, 0.5 * env.density * speed * speed
 
     def step(self, state, env) -> AeroOutput:
         """Loads at the published state of step k."""
         va = air_velocity_body(state.q_body_to_ned, state.velocity_ned, env)
-        f, m, c, speed, q = self.evaluate(va, env.air_rates(state.omega_body), state.mass, state.thrust, env)
+        f, m, c, speed, q = self.evaluate(va, env.air_rates(state.omega_body), state.mass, state.thrust, env,
+                                          state.x_cg)
         return AeroOutput(state.t, state.step, f, m, speed, q, c)
 
 
@@ -120,3 +133,14 @@ def static_margin_calibres(db, mach, mass):
     cn = lk.incidence_coefficient("cn", mach, a).value
     cm = lk.incidence_coefficient("cm", mach, a, mass).value
     return cm / cn
+
+
+@kernel
+def disperse_coefficients(c, f_cd, f_cn, dx_over_d):
+    """Table 3 multiplications of a coefficient set: C_A by f_cd; C_N, C_Y and their moments by f_cn
+    (the centre of pressure kept); the moments moved from the tables' CG to one dx aft (dx / d)."""
+    cn, dcn, cy, dcy = c.cn * f_cn, c.dcn_dalpha * f_cn, c.cy * f_cn, c.dcy_dbeta * f_cn
+    return AeroCoefficients(c.mach, c.alpha, c.beta, c.s_ref, c.d_ref, c.ca * f_cd, cn, cy,
+                            c.cm * f_cn + cn * dx_over_d, c.cn_yaw * f_cn + cy * dx_over_d, c.cl_roll,
+                            c.dca_dalpha * f_cd, c.dca_dbeta * f_cd, dcn, c.dcm_dalpha * f_cn + dcn * dx_over_d, dcy,
+                            c.dcn_yaw_dbeta * f_cn + dcy * dx_over_d, c.cmq, c.cnr, c.clp, c.mach_clamped)

@@ -198,7 +198,8 @@ def _replay(args) -> int:
         print(f"replay: --end {args.end} is before --start {args.start}", file=sys.stderr)
         return 2
     opts = ReplayOptions(rate=args.rate, start_s=args.start, end_s=args.end, loop=args.loop, topics=tuple(args.topics),
-                         exclude=tuple(args.exclude), lockstep=args.lockstep, remap=remap, wait_for=args.wait_for)
+                         exclude=tuple(args.exclude), lockstep=args.lockstep, remap=remap, wait_for=args.wait_for,
+                         keys=sys.stdin is not None and sys.stdin.isatty() and not args.no_keys)
     try:
         res = replay(args.mcap, opts)
     except ReplayError as exc:
@@ -227,6 +228,22 @@ def _monte_carlo(cfg, args, models) -> int:
     out = Path(args.runs_dir or cfg.recorder.output_dir) / (args.name or cfg.mission.name + "_mc")
     stats = write_outputs(run, cfg, out)
     print(format_statistics(stats, f"Monte Carlo ({run.n} flights) -> {out}"))
+    return 0
+
+
+def _dataset(cfg, args) -> int:
+    from .dataset import write_dataset
+    out = Path(args.runs_dir or cfg.recorder.output_dir) / (args.name or cfg.mission.name + "_dataset")
+    n = args.flights or cfg.dispersion.flights
+    run = write_dataset(cfg, n, out, workers=args.workers, seed=args.seed, first=args.first,
+                        progress=not args.no_progress)
+    msgs = sum(r["messages"] for r in run.rows)
+    print(f"dataset: {len(run.rows)} flights ({msgs} messages) in {run.wall_s:.1f} s on "
+          f"{run.workers or 1} worker(s) -> {out} (index.csv, flight_NNNN/)")
+    failed = [r["name"] for r in run.rows if r["outcome"] not in ("touchdown", "")]
+    if failed:
+        print(f"dataset: flights that did not end in a touchdown: {', '.join(failed)} (see index.csv, outcome)",
+              file=sys.stderr)
     return 0
 
 
@@ -302,6 +319,18 @@ def _main(argv=None) -> int:
     p.add_argument("--keep-traces", type=_non_negative_int, default=0, metavar="K",
                    help="keep the per-step history of the first K flights (traces.parquet, trajectories.png)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p = sub.add_parser("dataset", help="sensor datasets: N dispersed flights, each its own MCAP, and an index")
+    p.add_argument("--config", type=Path, default=None, help="mission YAML (default: the Ad Astra II)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a config field")
+    p.add_argument("--flights", type=_positive_int, default=None, help="flights (default: dispersion.flights)")
+    p.add_argument("--first", type=_non_negative_int, default=0, metavar="I",
+                   help="the first flight's index (flights I .. I+N-1 of the same dataset)")
+    p.add_argument("--workers", type=_non_negative_int, default=None,
+                   help="local worker processes (default: one per core; 0: in this process)")
+    p.add_argument("--seed", type=int, default=None, help="default: dispersion.seed, else mission.seed")
+    p.add_argument("--name", default=None, help="run folder name (default: <mission.name>_dataset)")
+    p.add_argument("--runs-dir", default=None)
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p = sub.add_parser("summary")
     p.add_argument("mcap", type=Path)
     p = sub.add_parser("aero")
@@ -325,6 +354,9 @@ def _main(argv=None) -> int:
     p.add_argument("--web-port", type=_positive_int, default=9090)
     p.add_argument("--grpc-port", type=_positive_int, default=9876)
     p.add_argument("--no-browser", action="store_true", help="with --serve: do not open a browser")
+    p = sub.add_parser("watch", help="the live viewer: a run of the graph in Rerun as it flies (serve, connect or save)")
+    from .watch import add_arguments as watch_arguments
+    watch_arguments(p)
     p = sub.add_parser("replay")
     p.add_argument("mcap", type=Path)
     p.add_argument("--rate", type=_non_negative_float, default=1.0,
@@ -336,6 +368,9 @@ def _main(argv=None) -> int:
     p.add_argument("--exclude", nargs="+", default=(), metavar="T", help="leave these topics out")
     p.add_argument("--lockstep", action="store_true", help="also the graph's own /lockstep/* topics")
     p.add_argument("--remap", action="append", default=[], metavar="FROM:=TO", help="publish FROM under TO")
+    p.add_argument("--no-keys", action="store_true",
+                   help="no keys from the terminal (default, when stdin is a terminal: space = pause / resume, "
+                        "s = step one instant while paused, q = stop)")
     p.add_argument("--wait-for", type=_count, default=1, metavar="N",
                    help="start once N subscriber nodes are matched (at most 10 s; default 1; 0: at once)")
     args = ap.parse_args(argv)
@@ -368,6 +403,9 @@ def _main(argv=None) -> int:
     except ConfigError as exc:
         print(str(exc), file=sys.stderr)
         return 2
+    if args.cmd == "watch":
+        from .watch import run as watch_run
+        return watch_run(args, cfg)
     if args.cmd == "navigation" and args.mcap is not None:
         return _navigation(cfg, args, None)
     from .launcher import preflight
@@ -388,6 +426,8 @@ def _main(argv=None) -> int:
         return _navigation(cfg, args, models)
     if args.cmd == "mc":
         return _monte_carlo(cfg, args, models)
+    if args.cmd == "dataset":
+        return _dataset(cfg, args)
     if args.cmd == "structure":
         from .structure_report import format_report, structure_report
         rep = structure_report(cfg, models.dynamics.mass, args.out, models, flights=not args.no_flights)

@@ -14,6 +14,7 @@ from rocket_core import frames
 from rocket_core.loadmodel import air_velocity_dcm, parachute_force
 from rocket_core.results import RowRecorder
 from rocket_core.schedule import SENSOR_TOPICS, STAGES
+from rocket_core.threads import pin_blas_threads
 from rocket_dynamics.model import DynamicsModel
 from rocket_env.model import EnvironmentModel
 from rocket_recovery.parachute import RecoveryModel
@@ -27,6 +28,7 @@ class Models:
     warnings: tuple = ()
 
     def __init__(self, cfg):
+        pin_blas_threads()         # before the aero database is generated (rocket_core.threads)
         self.cfg = cfg
         self.dynamics = DynamicsModel.from_config(cfg)
         self.environment = EnvironmentModel.from_config(cfg)
@@ -61,7 +63,8 @@ class Monolithic:
                       turbulence_body=k.turbulence_body, turbulence_rates=k.turbulence_rates)
         wind = frames.rotate(frames.dcm_ned_to_ecef(lat, lon), env.wind_ned)
         va = air_velocity_dcm(c_be, (y[3], y[4], y[5]), wind, env.gust_body, env.turbulence_body)
-        f, m, _, _, _ = self.m.aero.evaluate(va, env.air_rates(y[10:13]), mp.mass, self.m.dynamics.thrust(t), env)
+        f, m, _, _, _ = self.m.aero.evaluate(va, env.air_rates(y[10:13]), mp.mass, self.m.dynamics.thrust(t), env,
+                                          mp.x_cg)
         p = parachute_force(self.chute, t, va, env.density)
         df, dm = self.df, self.dm
         return (f[0] + p[0] + df[0], f[1] + p[1] + df[1], f[2] + p[2] + df[2]), (m[0] + dm[0], m[1] + dm[1], m[2] + dm[2])
@@ -172,6 +175,7 @@ def run_inprocess(cfg, mode: str = "lockstep", on_step=None, models: Models | No
     -------
     FlightResult
     """
+    pin_blas_threads()             # the same bytes as the graph's nodes (rocket_core.threads)
     m = models or Models(cfg)
     f = _Flight(cfg, m, mode, on_step, sensors)
     steps = {s.name: getattr(f, STAGE_METHODS.get(s.name, s.name)) for s in STAGES}

@@ -40,10 +40,10 @@ def check(cfg, models) -> list:
             f"thrust-to-weight ratio along the rail above 1 (vehicle.motor, vehicle.components masses)")
     aero = models.aero
     mach_axis = np.asarray(aero.db.tables["ca_off"].axes["mach"], dtype=float)
-    m0 = mass.at(0.0).mass
+    m0, x0 = mass.at(0.0).mass, mass.at(0.0).x_cg
     for powered in (False, True):
         for mach in mach_axis:
-            ca = aero.coefficients(float(mach), 0.0, 0.0, m0, powered).ca
+            ca = aero.coefficients(float(mach), 0.0, 0.0, m0, powered, x_cg=x0).ca
             if not ca > 0.0:
                 raise ConfigError(
                     f"implausible aerodynamics: zero-lift axial force coefficient C_A = {ca:.4g} at Mach "

@@ -169,7 +169,8 @@ def flight_study(cfg, out_dir, plt, run_inprocess, models):
     k = int(np.argmax(r1[:, 6]))
     ae = models.aeroelastic if models is not None else None
     if ae is not None and ae.enabled:
-        c = models.aero.coefficients(r1[k, 1], max(abs(r1[k, 4]), math.radians(1.0)), 0.0, r1[k, 8], True)
+        c = models.aero.coefficients(r1[k, 1], max(abs(r1[k, 4]), math.radians(1.0)), 0.0, r1[k, 8], True,
+                                     x_cg=models.dynamics.mass_at(r1[k, 0]).x_cg)
         out["two_way_loop_gain_at_max_q"] = dict(
             mach=float(r1[k, 1]), dynamic_pressure_pa=float(r1[k, 6]),
             gain=ae.loop_gain(c, r1[k, 6], r1[k, 7], ae.propellant(r1[k, 0])))

@@ -56,16 +56,23 @@ def _stamps(rows) -> np.ndarray:
 
 
 def _cols(rows, sl) -> np.ndarray:
+    if not rows:
+        return np.zeros((0, sl.stop - sl.start)) if isinstance(sl, slice) else np.zeros(0)
     return np.array([r[sl] for r in rows], dtype=float)
 
 
 def collect(mcap_path: Path, launch) -> dict:
     """The series the views show, as numpy arrays (times in s of sim time)."""
+    return collect_rows(read_topics(mcap_path), launch)
+
+
+def collect_rows(rows: dict, launch, truth_so_far=None) -> dict:
+    """The series of decoded rows (topic key -> the codec's flat values); the sensors' errors are taken against
+    `truth_so_far` = (times [s], ENU positions) where given (a live view: the truth so far), else against these rows'."""
     import pymap3d
     from rocket_core.ros.cdr import codec
     from rocket_core.ros.participant import msg_class
     from rocket_core.schedule import TOPICS
-    rows = read_topics(mcap_path)
     f = {k: codec(msg_class(TOPICS[k].type)).field for k in TOPIC_KEYS}
     d = {}
     truth = rows["ground_truth"]
@@ -97,14 +104,15 @@ def collect(mcap_path: Path, launch) -> dict:
     baro = rows["baro"]
     d["t_baro"] = _stamps(baro)
     d["pressure"] = _cols(baro, f["baro"]["fluid_pressure"])
-    truth_at = {round(t * 100): i for i, t in enumerate(d["t"])}        # steps of 10 ms at most
+    truth_t, truth_p = (d["t"], d["position"]) if truth_so_far is None else truth_so_far
+    truth_at = {round(t * 100): i for i, t in enumerate(truth_t)}        # steps of 10 ms at most
 
     def error_enu(t, enu):
         idx = [truth_at.get(round(x * 100)) for x in t]
-        ok = np.array([i is not None for i in idx])
+        ok = np.array([i is not None for i in idx], dtype=bool)
         err = np.full_like(enu, np.nan)
         if ok.any():
-            err[ok] = enu[ok] - d["position"][[i for i in idx if i is not None]]
+            err[ok] = enu[ok] - truth_p[[i for i in idx if i is not None]]
         return err
     gn, fg = rows["gnss"], f["gnss"]
     fix = [r for r in gn if r[fg["status"]][0] >= 0]
@@ -132,37 +140,47 @@ def collect(mcap_path: Path, launch) -> dict:
 
 
 def _series(rr, path, t, values, names):
+    if not len(t):
+        return
     values = np.asarray(values, dtype=float).reshape(len(t), -1)
     rr.log(path, rr.SeriesLines(names=list(names)), static=True)
     rr.send_columns(path, indexes=[rr.TimeColumn(TIMELINE, duration=t)], columns=rr.Scalars.columns(scalars=values))
 
 
-def log_run(d: dict, vehicle):
-    """Log the collected series to the current Rerun recording (`vehicle`: the config's vehicle section)."""
+def log_run(d: dict, vehicle, first: bool = True, paths=None):
+    """Log the collected series to the current Rerun recording (`vehicle`: the config's vehicle section).
+
+    A live view logs one slice of the flight at a time: `first` False after the first (the static parts are
+    logged once), `paths` = (the true path so far, the EKF's path so far), drawn whole each time."""
     import rerun as rr
     vehicle_length_m = vehicle.nose.length_m + vehicle.body.length_m + vehicle.boattail.length_m
     vehicle_radius_m = vehicle.body.diameter_m / 2.0
-    rr.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)          # ENU
-    rr.log("world/trajectory", rr.LineStrips3D([d["position"]], colors=[[80, 160, 255]], radii=[12.0]), static=True)
+    path, ekf = paths if paths is not None else (d["position"], d["nav_enu"])
+    if len(path):
+        rr.log("world/trajectory", rr.LineStrips3D([path], colors=[[80, 160, 255]], radii=[12.0]), static=True)
+    if len(ekf):
+        rr.log("world/ekf", rr.LineStrips3D([ekf], colors=[[255, 170, 0]], radii=[6.0]), static=True)
     t = d["t"]
-    rr.send_columns("world/vehicle", indexes=[rr.TimeColumn(TIMELINE, duration=t)],
-                    columns=rr.Transform3D.columns(translation=d["position"], quaternion=d["quat_xyzw"]))
-    # the vehicle drawn 150 times its size (it is 0.2 m wide on a 9 km climb), along body x (FLU)
-    scale = 150.0
-    rr.log("world/vehicle/body", rr.Capsules3D(lengths=[vehicle_length_m * scale], radii=[vehicle_radius_m * scale],
-                                               translations=[[-vehicle_length_m * scale / 2, 0, 0]],
-                                               quaternions=[[0.0, 0.7071067811865476, 0.0, 0.7071067811865476]],
-                                               colors=[[70, 70, 80]]), static=True)
-    axis = vehicle_length_m * scale
-    rr.log("world/vehicle/axes", rr.Arrows3D(vectors=[[axis, 0, 0], [0, axis / 2, 0], [0, 0, axis / 2]],
-                                             colors=[[255, 60, 60], [60, 255, 60], [60, 60, 255]]), static=True)
+    if len(t):
+        rr.send_columns("world/vehicle", indexes=[rr.TimeColumn(TIMELINE, duration=t)],
+                        columns=rr.Transform3D.columns(translation=d["position"], quaternion=d["quat_xyzw"]))
+    if first:
+        rr.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)          # ENU
+        # the vehicle drawn 150 times its size (it is 0.2 m wide on a 9 km climb), along body x (FLU)
+        scale = 150.0
+        rr.log("world/vehicle/body", rr.Capsules3D(lengths=[vehicle_length_m * scale],
+                                                   radii=[vehicle_radius_m * scale],
+                                                   translations=[[-vehicle_length_m * scale / 2, 0, 0]],
+                                                   quaternions=[[0.0, 0.7071067811865476, 0.0, 0.7071067811865476]],
+                                                   colors=[[70, 70, 80]]), static=True)
+        axis = vehicle_length_m * scale
+        rr.log("world/vehicle/axes", rr.Arrows3D(vectors=[[axis, 0, 0], [0, axis / 2, 0], [0, 0, axis / 2]],
+                                                 colors=[[255, 60, 60], [60, 255, 60], [60, 60, 255]]), static=True)
     if len(d["t_gnss"]):
         rr.send_columns("world/gnss", indexes=[rr.TimeColumn(TIMELINE, duration=d["t_gnss"])],
                         columns=rr.Points3D.columns(positions=d["gnss_enu"], radii=np.full(len(d["t_gnss"]), 15.0),
                                                     colors=np.tile([60, 220, 60], (len(d["t_gnss"]), 1))
                                                     ).partition([1] * len(d["t_gnss"])))
-    if len(d["t_nav"]):
-        rr.log("world/ekf", rr.LineStrips3D([d["nav_enu"]], colors=[[255, 170, 0]], radii=[6.0]), static=True)
     _series(rr, "flight/altitude_m", d["t_state"], d["altitude"], ["height above the ground [m]"])
     _series(rr, "flight/speed_mps", d["t_state"], d["speed"], ["speed [m/s]"])
     _series(rr, "flight/mach", d["t_aero"], d["mach"], ["Mach"])

@@ -269,6 +269,27 @@ class RecorderCfg(_Strict):
     chunk_size_bytes: int = Field(default=262144, ge=4096, le=64 * 2**20)
 
 
+class PerturbationCfg(_Strict):
+    """One flight's departures from the nominal vehicle, as the Monte Carlo disperses them (Table 3 of the paper:
+    multiplication), for a single flight of the full models: a dataset flight (``rocket-twin dataset``) is the
+    mission with these set. Only the truth moves: the navigation filter keeps the nominal vehicle model."""
+
+    drag_factor: float = Field(default=1.0, ge=0.5, le=2.0, description="C_A and its slopes")
+    normal_force_factor: float = Field(default=1.0, ge=0.5, le=2.0,
+                                       description="C_N, C_Y, their slopes and moments (centre of pressure kept)")
+    cg_factor: float = Field(default=1.0, ge=0.8, le=1.2, description="CG distance from the nose: the aero and "
+                             "thrust moments taken about the moved CG (C_m' = C_m + C_N dx / d), inertia kept")
+    thrust_factor: float = Field(default=1.0, ge=0.5, le=2.0, description="the thrust curve")
+    total_impulse_factor: float = Field(default=1.0, ge=0.5, le=2.0,
+                                        description="total impulse at the same burn time (thrust scaled)")
+    burn_time_factor: float = Field(default=1.0, ge=0.5, le=2.0,
+                                    description="burn time at the same total impulse (curve stretched)")
+
+    @property
+    def nominal(self) -> bool:
+        return all(getattr(self, k) == 1.0 for k in type(self).model_fields)
+
+
 class MissionConfig(_Strict):
     mission: MissionCfg
     launch: LaunchCfg
@@ -281,6 +302,7 @@ class MissionConfig(_Strict):
     sensors: SensorsCfg
     recorder: RecorderCfg = RecorderCfg()
     dispersion: DispersionCfg = DispersionCfg()
+    perturbation: PerturbationCfg = PerturbationCfg()
     base_dir: str = Field(default=".", description="folder that relative file names are resolved against (set by the loader)")
 
     @model_validator(mode="after")
@@ -326,6 +348,11 @@ def _fmt_loc(loc) -> str:
         else:
             out += ("." if out else "") + str(part)
     return out
+
+
+def nominal_vehicle(cfg: "MissionConfig") -> "MissionConfig":
+    """The mission with its vehicle undispersed (no ``perturbation``): what the navigation filter's model knows."""
+    return cfg if cfg.perturbation.nominal else cfg.model_copy(update={"perturbation": PerturbationCfg()})
 
 
 def format_validation_error(err: ValidationError, source: str) -> str:

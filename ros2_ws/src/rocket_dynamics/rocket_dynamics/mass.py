@@ -94,9 +94,11 @@ class MassModel:
 
     @classmethod
     def from_config(cls, cfg) -> "MassModel":
-        """The mass model of a mission config, with its motor loaded from the config's files."""
-        m = cfg.vehicle.motor
-        return cls(cfg.vehicle, load_motor(cfg.resolve(m.eng_file), cfg.resolve(m.rse_file) if m.rse_file else None))
+        """The mass model of a mission config, with its motor loaded from the config's files (and dispersed as
+        the config's ``perturbation`` says)."""
+        m, pt = cfg.vehicle.motor, cfg.perturbation
+        motor = load_motor(cfg.resolve(m.eng_file), cfg.resolve(m.rse_file) if m.rse_file else None)
+        return cls(cfg.vehicle, motor.perturbed(pt.thrust_factor, pt.total_impulse_factor, pt.burn_time_factor))
 
     def __init__(self, vehicle, motor: ThrustCurve):
         self.motor = motor

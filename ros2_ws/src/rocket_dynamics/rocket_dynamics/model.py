@@ -189,11 +189,15 @@ class DynamicsModel:
     @classmethod
     def from_config(cls, cfg) -> "DynamicsModel":
         """The dynamics of a mission config: its vehicle, launch and mission sections, Earth and mass model."""
-        return cls(cfg.vehicle, cfg.launch, cfg.mission, earth_from_config(cfg), MassModel.from_config(cfg))
+        return cls(cfg.vehicle, cfg.launch, cfg.mission, earth_from_config(cfg), MassModel.from_config(cfg),
+                   cfg.perturbation.cg_factor)
 
-    def __init__(self, vehicle, launch, mission, earth, mass):
+    def __init__(self, vehicle, launch, mission, earth, mass, cg_factor: float = 1.0):
         v = vehicle
         self.mass = mass
+        # a dispersed CG (perturbation.cg_factor): the thrust's moment about the moved CG, as the aero model
+        # takes its moments there; the published mass properties (and inertia) stay the vehicle's
+        self.cg_factor = cg_factor
         self.motor = self.mass.motor
         self.earth = earth
         self.dt = mission.exchange_step_s
@@ -240,11 +244,11 @@ class DynamicsModel:
         return self.motor.thrust(t - self.t_ignition)
 
     def _applied(self, loads):
-        td, nozzle_x, thrust = self.thrust_dir, self.nozzle_x, self.thrust
+        td, nozzle_x, thrust, f_cg = self.thrust_dir, self.nozzle_x, self.thrust, self.cg_factor
 
         def applied(t, y, c_be, mp):
             f, m = loads(t, y, c_be, mp)
-            return add_thrust(f, m, thrust(t), td, mp.x_cg, nozzle_x)
+            return add_thrust(f, m, thrust(t), td, mp.x_cg * f_cg, nozzle_x)
         return applied
 
     def on_rail(self, y) -> bool:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from rocket_core.config_base import read_text_file
@@ -47,6 +47,16 @@ class ThrustCurve:
     def propellant(self, t: float) -> float:
         """Propellant mass [kg] left at time t [s]."""
         return interp_hold(self.propellant_time_s, self.propellant_kg, t)
+
+    def perturbed(self, thrust_factor=1.0, total_impulse_factor=1.0, burn_time_factor=1.0) -> "ThrustCurve":
+        """The curve of a dispersed motor: the thrust times ``thrust_factor * total_impulse_factor``, and
+        stretched in time by ``burn_time_factor`` at the same impulse (thrust divided by it); the propellant is
+        burnt over the stretched time. All factors 1: this curve."""
+        fb, ff = burn_time_factor, thrust_factor * total_impulse_factor / burn_time_factor
+        if fb == 1.0 and ff == 1.0:
+            return self
+        return replace(self, time_s=tuple(t * fb for t in self.time_s), thrust_n=tuple(f * ff for f in self.thrust_n),
+                       propellant_time_s=tuple(t * fb for t in self.propellant_time_s))
 
     def total_impulse(self) -> float:
         """Trapezoidal total impulse [N s]."""

@@ -75,3 +75,24 @@ def tf_to_cdr(ts) -> bytes:
     sec, nsec = stamp_pair(ts.t)
     return encode_tf_message([(sec, nsec, f.parent, f.child, *f.translation, *f.rotation_xyzw)
                               for f in ts.transforms])
+
+
+def step_messages(out):
+    """The messages of one step's SensorOutputs, in the order the sensor node publishes them: (topic key of
+    rocket_core.schedule.TOPICS, CDR bytes). The node and the dataset writer both use this."""
+    for s in out.imu:
+        yield "imu", imu_to_cdr(s)
+    if out.gnss is not None:
+        yield "gnss", gnss_to_cdr(out.gnss)
+        yield "gnss_vel", gnss_velocity_to_cdr(out.gnss)
+    if out.baro is not None:
+        yield "baro", baro_to_cdr(out.baro)
+    if out.mag is not None:
+        yield "mag", mag_to_cdr(out.mag)
+    if out.nav is not None:
+        yield "nav", nav_to_cdr(out.nav)
+        yield "dead_reckoning", nav_to_cdr(out.dead_reckoning)
+    yield "ground_truth", truth_to_cdr(out.truth)
+    yield "tf", tf_to_cdr(out.tf)
+    if out.tf_static is not None:
+        yield "tf_static", tf_to_cdr(out.tf_static)

@@ -435,10 +435,14 @@ def imu_to_cg(cfg, mass):
 def build_navigation(cfg, earth, mass_model=None, aero_model=None):
     """The factory SensorModel calls with the first (pad) state, or None when navigation is off.
 
-    mass_model, aero_model: the twin's, where the caller has them (else built from the config).
+    mass_model, aero_model: the twin's, where the caller has them (else built from the config). A dispersed
+    vehicle (the config's ``perturbation``) is the truth only: the filter's model is the nominal vehicle's.
     """
     if not cfg.sensors.navigation.enabled:
         return None
+    if not cfg.perturbation.nominal:
+        from rocket_core.config import nominal_vehicle
+        cfg, mass_model, aero_model = nominal_vehicle(cfg), None, None
     if mass_model is None:
         from rocket_dynamics.mass import MassModel
         mass_model = MassModel.from_config(cfg)

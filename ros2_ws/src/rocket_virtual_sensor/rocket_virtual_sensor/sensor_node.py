@@ -22,22 +22,8 @@ class SensorNode(Participant):
     def on_step(self, step, inputs):
         state = inputs["state"]
         out = self.model.step(state, inputs["environment"])
-        for s in out.imu:
-            self.publish("imu", sc.imu_to_cdr(s))
-        if out.gnss is not None:
-            self.publish("gnss", sc.gnss_to_cdr(out.gnss))
-            self.publish("gnss_vel", sc.gnss_velocity_to_cdr(out.gnss))
-        if out.baro is not None:
-            self.publish("baro", sc.baro_to_cdr(out.baro))
-        if out.mag is not None:
-            self.publish("mag", sc.mag_to_cdr(out.mag))
-        if out.nav is not None:
-            self.publish("nav", sc.nav_to_cdr(out.nav))
-            self.publish("dead_reckoning", sc.nav_to_cdr(out.dead_reckoning))
-        self.publish("ground_truth", sc.truth_to_cdr(out.truth))
-        self.publish("tf", sc.tf_to_cdr(out.tf))
-        if out.tf_static is not None:
-            self.publish("tf_static", sc.tf_to_cdr(out.tf_static))
+        for key, data in sc.step_messages(out):
+            self.publish(key, data)
         if acknowledges(step):
             self.publish("sensor_ack", cv.ack_to_cdr(step, state.t, "virtual_sensor"))
 

@@ -14,6 +14,7 @@ flights 0..n-1 done so far, are both below ``until`` times the mean.
 from __future__ import annotations
 
 import hashlib
+from contextlib import contextmanager
 import logging
 import math
 import os
@@ -114,6 +115,31 @@ def touchdown_range(results: dict, cfg) -> np.ndarray:
     return np.hypot(*touchdown_en(results, cfg))
 
 
+@contextmanager
+def dask_client(workers: int | None, scheduler: str | None = None, processes: bool = False):
+    """(client, workers) of an existing Dask scheduler (tcp://HOST:PORT), or of a local cluster of `workers`
+    single-threaded workers (default: one per core; processes, or threads of this process), closed after."""
+    from dask.distributed import Client, LocalCluster
+    cluster = None
+    if scheduler is None:
+        n_workers = workers or os.cpu_count() or 1
+        env = {} if not processes else {"env": {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
+                                                 "MKL_NUM_THREADS": "1"}}
+        cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=processes,
+                               dashboard_address=None, scheduler_kwargs={"dashboard": False},
+                               silence_logs=logging.ERROR, **env)
+        client = Client(cluster)
+    else:
+        client = Client(scheduler)
+        n_workers = len(client.scheduler_info().get("workers", {}))
+    try:
+        yield client, n_workers
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
 def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None, workers: int | None = None,
                     scheduler: str | None = None, seed: int | None = None, until: float | None = None,
                     batch_size: int | None = None, progress: bool = True, keep_traces: int = 0,
@@ -185,23 +211,11 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
                 stopped = True
                 break
     else:
-        from dask.distributed import Client, LocalCluster, as_completed
+        from dask.distributed import as_completed
         t_start = time.perf_counter()
-        cluster = None
-        if scheduler is None:
-            n_workers = workers or os.cpu_count() or 1
-            env = {} if not processes else {"env": {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
-                                                     "MKL_NUM_THREADS": "1"}}
-            cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=processes,
-                                   dashboard_address=None, scheduler_kwargs={"dashboard": False},
-                                   silence_logs=logging.ERROR, **env)
-            client = Client(cluster)
-        else:
-            client = Client(scheduler)
-            n_workers = len(client.scheduler_info().get("workers", {}))
-        try:
+        with dask_client(workers, scheduler, processes) as (client, n_workers):
             cfg_f = client.scatter(cfg, broadcast=True)
-            if cluster is None or processes:      # (worker threads share this process's warm model)
+            if scheduler is not None or processes:      # (worker threads share this process's warm model)
                 client.run(_prepare, cfg)        # every worker imports, builds and loads the kernel now
             start_s = time.perf_counter() - t_start
             t0 += start_s                         # the one-off start is reported on its own, as the warm-up
@@ -230,10 +244,6 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
                 if queue:
                     submit_next()
                     ac.add(list(futures)[-1])
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
     if bar is not None:
         bar.close()
     n = prefix_done()

@@ -32,12 +32,12 @@ import math
 
 import numpy as np
 
-from rocket_aero.model import coefficient_set
+from rocket_aero.model import coefficient_set, disperse_coefficients
 from rocket_core.earth import gravitation
 from rocket_core.frames import quat_to_dcm, rotate
 from rocket_core.interp import interp_or_zero
 from rocket_core.jit import kernel
-from rocket_core.loadmodel import AeroCoefficients, ParachuteLoad, air_velocity, incidence
+from rocket_core.loadmodel import ParachuteLoad, air_velocity, incidence
 from rocket_dynamics.mass import mass_properties
 from rocket_dynamics.model import add_thrust, flight_events, held_coefficient_loads, observe_kinematics, on_rail
 from rocket_dynamics.rigid_body import eom, rk4_combine, rk4_stage
@@ -69,17 +69,6 @@ N_FINAL = 13                 # the final 13-float state follows the results
 # per-step history of a kept flight (--keep-traces)
 TRACE = ("t_s", "latitude_deg", "longitude_deg", "height_agl_m", "speed_mps", "mach", "dynamic_pressure_pa",
          "alpha_deg", "beta_deg")
-
-
-@kernel
-def disperse_coefficients(c, f_cd, f_cn, dx_over_d):
-    """Table 3 multiplications of a coefficient set: C_A by f_cd; C_N, C_Y and their moments by f_cn
-    (the centre of pressure kept); the moments moved from the tables' CG to one dx aft (dx / d)."""
-    cn, dcn, cy, dcy = c.cn * f_cn, c.dcn_dalpha * f_cn, c.cy * f_cn, c.dcy_dbeta * f_cn
-    return AeroCoefficients(c.mach, c.alpha, c.beta, c.s_ref, c.d_ref, c.ca * f_cd, cn, cy,
-                            c.cm * f_cn + cn * dx_over_d, c.cn_yaw * f_cn + cy * dx_over_d, c.cl_roll,
-                            c.dca_dalpha * f_cd, c.dca_dbeta * f_cd, dcn, c.dcm_dalpha * f_cn + dcn * dx_over_d, dcy,
-                            c.dcn_yaw_dbeta * f_cn + dcy * dx_over_d, c.cmq, c.cnr, c.clp, c.mach_clamped)
 
 
 @kernel

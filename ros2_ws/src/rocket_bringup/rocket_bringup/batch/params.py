@@ -53,6 +53,9 @@ def check_supported(cfg):
         problems.append(f"mission.pad_hold_s = {cfg.mission.pad_hold_s:g}: a pad hold is for the sensor feed (the "
                         "node graph and `fly`), not in the batch path; accepted: 0 (the trajectory after ignition "
                         "is the same)")
+    if not cfg.perturbation.nominal:
+        problems.append("perturbation: one flight's dispersed vehicle, for the full models (`fly`, `run`, `dataset`); "
+                        "the batch path disperses through the dispersion section; accepted: no perturbation")
     if problems:
         raise BatchUnsupported("mission cannot be flown by the batch runner:\n" + "\n".join("  " + p for p in problems))
 

@@ -181,6 +181,8 @@ def spin_node(factory) -> int:
     Returns the exit code: 0 on a clean end or SIGINT, 2 on a config error,
     3 on a lockstep timeout, 1 on a model failure.
     """
+    from rocket_core.threads import pin_blas_threads
+    pin_blas_threads()
     rclpy.init(args=sys.argv)
     node = None
     code = EXIT_OK
