@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
 import threading
 import time
@@ -132,6 +133,14 @@ def watch(cfg, sink: str, target=None, web_port=9090, grpc_port=9876, open_brows
         if w.ended is not None and not done.done() and time.monotonic() - max(w.ended[0], w.last_in) >= AFTER_END_S:
             done.set_result(w.ended[1])
     steady_timer(node, 0.1, tick)
+
+    interrupted = threading.Event()
+
+    def on_sigint(signum, frame):       # Ctrl-C: ends the spin loop between callbacks, never inside one
+        interrupted.set()
+        if not done.done():
+            done.set_result("interrupted")
+    signal.signal(signal.SIGINT, on_sigint)
     say(f"watching ROS domain {os.environ.get('ROS_DOMAIN_ID', '0')} (Ctrl-C to stop)")
     code = 0
     stop = threading.Event()
@@ -151,12 +160,15 @@ def watch(cfg, sink: str, target=None, web_port=9090, grpc_port=9876, open_brows
             ex.spin_until_future_complete(done, timeout_sec=1.0)
         stop.set()
         th.join()
-        say(f"the run {done.result()}: logged {sum(w.logged.values())} messages"
-            + ("; serving the view until Ctrl-C" if sink == "serve" else ""))
-        while sink == "serve":
-            time.sleep(0.5)
-    except KeyboardInterrupt:
-        code = 130
+        if done.result() == "interrupted":
+            say(f"interrupted: logged {sum(w.logged.values())} messages")
+            code = 130
+        else:
+            say(f"the run {done.result()}: logged {sum(w.logged.values())} messages"
+                + ("; serving the view until Ctrl-C" if sink == "serve" else ""))
+            if sink == "serve":
+                interrupted.wait()
+                code = 130
     finally:
         stop.set()
         th.join()
