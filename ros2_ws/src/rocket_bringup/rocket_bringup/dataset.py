@@ -1,7 +1,8 @@
 """Sensor datasets over dispersed flights: ``rocket-twin dataset --flights N``.
 
 Flight i draws its inputs as the Monte Carlo's flight i does (``batch.dispersion``: the same sampler,
-seed and catalogue, so flight i is the same whatever N, the batch or the worker), and is flown by the
+seed and catalogue; with the ``mc`` sampler flight i is the same whatever N, the batch or the worker, with
+``lhs`` or ``sobol`` it is row i of the design of first + N flights), and is flown by the
 full models in process (``inprocess.run_inprocess``, the stage table the node graph runs), with the
 virtual sensors and the navigation filter. Its drawn inputs become a mission config of their own
 (``flight_config``): the launch angles, the canopies' drag, the drogue's delay, the atmosphere and the

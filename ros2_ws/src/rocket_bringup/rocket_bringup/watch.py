@@ -32,6 +32,7 @@ from .view import TOPIC_KEYS, blueprint, collect_rows, log_run
 FLUSH_S = 1.0          # wall seconds between two logged slices
 AFTER_END_S = 0.5      # the run has ended: it stops once no message has come in for this long
 READER_DEPTH = 4000    # samples each subscription holds while a slice is logged (10 s of the IMU at 400 Hz)
+PATH_POINTS = 2000     # points of the paths drawn each second (the true one, the EKF's)
 
 
 class Watcher:
@@ -75,11 +76,19 @@ class Watcher:
         self.ekf.extend(part["nav_enu"])
         truth = (np.asarray(self.truth_t), np.asarray(self.truth_p).reshape(-1, 3))
         d = collect_rows(rows, launch, truth_so_far=truth)         # the sensors' errors against the truth so far
-        log_run(d, self.cfg.vehicle, first=self.first, paths=(truth[1], np.asarray(self.ekf).reshape(-1, 3)))
+        log_run(d, self.cfg.vehicle, first=self.first,
+                paths=(_thin(truth[1]), _thin(np.asarray(self.ekf).reshape(-1, 3))))
         self.first = False
         for k, v in rows.items():
             self.logged[k] += len(v)
         return n
+
+
+def _thin(path: np.ndarray, at_most: int = PATH_POINTS) -> np.ndarray:
+    """Every k-th point of a path (and its last), at most about `at_most`: the path so far is drawn again each
+    second, and a saved view keeps every drawing."""
+    k = -(-len(path) // at_most) if len(path) > at_most else 1
+    return path if k == 1 else np.vstack([path[::k], path[-1:]])
 
 
 def _node(watcher, context):
