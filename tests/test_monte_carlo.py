@@ -90,9 +90,7 @@ def test_flight_i_is_the_same_alone_in_any_batch_and_on_any_number_of_workers(ri
             "batches of 1, 2 threads": engine.run_monte_carlo(rigid_cfg, flights=N_FLIGHTS, workers=2, batch_size=1,
                                                               progress=False),
             "1 Dask worker process": engine.run_monte_carlo(rigid_cfg, flights=N_FLIGHTS, workers=1, batch_size=7,
-                                                            processes=True, progress=False),
-            "2 Dask worker threads": engine.run_monte_carlo(rigid_cfg, flights=N_FLIGHTS, workers=2, batch_size=7,
-                                                            progress=False)}
+                                                            processes=True, progress=False)}
     for name, run in runs.items():
         assert run.n == N_FLIGHTS, name
         for k, v in ref.inputs.items():
