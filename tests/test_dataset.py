@@ -10,20 +10,13 @@ from rocket_bringup.batch import dispersion
 from rocket_bringup.batch.flight import NO_TOUCHDOWN
 from rocket_bringup.batch.params import BatchModel, results_table
 from rocket_bringup.inprocess import run_inprocess
-from rocket_core.config import config_from_dict
+from rocket_core.config_tools import with_sections
 from rocket_core.config_base import ConfigError
 from rocket_core.config_dispersion import VariableCfg
 from rocket_core.results import summarize
 from rocket_core.schedule import TOPICS
 from rocket_dynamics.motor import load_motor
 
-
-
-def _with(cfg, **sections):
-    data = cfg.model_dump()
-    for sec, fields in sections.items():
-        data[sec].update(fields)
-    return config_from_dict(data, base_dir=cfg.base_dir)
 
 
 def test_a_dispersed_motor_scales_or_keeps_its_total_impulse(default_cfg):
@@ -45,7 +38,8 @@ def test_a_dispersed_vehicle_moves_its_moments_to_the_moved_cg(default_cfg):
     from rocket_aero.model import AeroModel
     from rocket_dynamics.mass import MassModel
     f_cd, f_cn, f_cg = 1.1, 0.9, 1.02
-    disp = _with(default_cfg, perturbation={"drag_factor": f_cd, "normal_force_factor": f_cn, "cg_factor": f_cg})
+    disp = with_sections(default_cfg, perturbation={"drag_factor": f_cd, "normal_force_factor": f_cn,
+                                                    "cg_factor": f_cg})
     mass = MassModel.from_config(default_cfg)
     nominal = AeroModel.from_config(default_cfg, mass)
     moved = AeroModel(disp.aero, disp.vehicle.length_m, nominal.db, disp.perturbation)
@@ -86,7 +80,7 @@ def test_a_dataset_flight_flies_what_the_monte_carlo_flies(default_cfg):
     """Two implementations of the dispersion: the batch kernel applies the draws to its own tables, a dataset
     flight writes them into a mission config that the full models read. Without the aeroelastic increments
     (which the batch path leaves out) the two flights agree to round-off, for every variable at once."""
-    cfg = _with(default_cfg, mission={"max_time_s": 48.0}, structure={"coupling": "none"},
+    cfg = with_sections(default_cfg, mission={"max_time_s": 48.0}, structure={"coupling": "none"},
                 environment={"turbulence": {"enabled": True}, "gust": {"enabled": True}},
                 dispersion={"variables": ALL_VARIABLES})
     seed, n = 7, 4
@@ -108,13 +102,13 @@ def test_a_dataset_flight_flies_what_the_monte_carlo_flies(default_cfg):
 
 
 def test_a_variable_a_dataset_cannot_fly_is_refused_by_name(default_cfg, tmp_path):
-    cfg = _with(default_cfg, dispersion={"variables": {"dry_mass_factor": VariableCfg(distribution="normal",
+    cfg = with_sections(default_cfg, dispersion={"variables": {"dry_mass_factor": VariableCfg(distribution="normal",
                                                                                       mean=1.0, sigma=0.01)}})
     with pytest.raises(ConfigError, match="dry_mass_factor cannot be flown by a dataset flight yet.*accepted: "
                                           "drag_factor"):
         dataset.write_dataset(cfg, 2, tmp_path / "ds", workers=0, progress=False)
     assert not (tmp_path / "ds").exists()
-    far = _with(default_cfg, dispersion={"variables": {"ejection_delay_s": VariableCfg(
+    far = with_sections(default_cfg, dispersion={"variables": {"ejection_delay_s": VariableCfg(
         distribution="uniform", low=-5.0, high=-4.0)}})
     with pytest.raises(ConfigError, match="recovery.drogue.deploy_delay_s"):     # a draw outside the field's range
         dataset.write_dataset(far, 2, tmp_path / "ds", workers=0, progress=False)

@@ -15,17 +15,10 @@ from rocket_bringup.batch.params import BatchModel, results_table
 from rocket_core.config import config_from_dict
 from rocket_core.config_base import ConfigError
 from rocket_core.config_dispersion import DispersionCfg, VariableCfg
-from rocket_core.config_tools import with_fields
+from rocket_core.config_tools import with_fields, with_sections
 from rocket_core.results import summarize
 
 N_FLIGHTS = 32                   # flights of the shared run (odd batches of 7 leave a short last one)
-
-
-def _with(cfg, **sections):
-    data = cfg.model_dump()
-    for sec, fields in sections.items():
-        data[sec].update(fields)
-    return config_from_dict(data, base_dir=cfg.base_dir)
 
 
 @pytest.fixture(scope="module")
@@ -37,11 +30,11 @@ def rigid_cfg(default_cfg):
 @pytest.fixture(scope="module")
 def apogee_cfg(default_cfg):
     """Flights cut 3 s after the nominal apogee (39.1 s): enough for apogee statistics, 7 x cheaper."""
-    return _with(default_cfg, mission={"max_time_s": 42.0})
+    return with_sections(default_cfg, mission={"max_time_s": 42.0})
 
 
 def _apogees(cfg, variables, n, sampler="mc", seed=1):
-    c = _with(cfg, dispersion={"variables": variables, "sampler": sampler})
+    c = with_sections(cfg, dispersion={"variables": variables, "sampler": sampler})
     run = engine.run_monte_carlo(c, flights=n, workers=2, seed=seed, progress=False)   # 2 threads
     return run.results["apogee_m"]
 
@@ -247,11 +240,11 @@ def test_bad_sampler_and_zero_flights_are_refused_before_any_flight(default_cfg,
 
 def test_a_mission_the_batch_path_cannot_fly_is_refused_by_name(default_cfg):
     from rocket_bringup.batch.params import BatchUnsupported
-    cfg = _with(default_cfg, mission={"co_simulation": "load_hold"})
+    cfg = with_sections(default_cfg, mission={"co_simulation": "load_hold"})
     with pytest.raises(BatchUnsupported, match="mission.co_simulation = 'load_hold'"):
         BatchModel(cfg)
     with pytest.raises(BatchUnsupported, match="mission.pad_hold_s = 10: a pad hold is for the sensor feed"):
-        BatchModel(_with(default_cfg, mission={"pad_hold_s": 10.0}))
+        BatchModel(with_sections(default_cfg, mission={"pad_hold_s": 10.0}))
 
 
 def test_turbulence_gust_and_wind_fly_the_same_through_the_batch_path(rigid_cfg):
@@ -259,7 +252,7 @@ def test_turbulence_gust_and_wind_fly_the_same_through_the_batch_path(rigid_cfg)
     the same turbulence stream (numba's Generator reproduces numpy's) and agrees with the in-process runner;
     a turbulent flight amplifies the last-bit differences of the compiled maths (measured 4e-10)."""
     from rocket_bringup.inprocess import run_inprocess
-    cfg = _with(rigid_cfg, mission={"max_time_s": 45.0},
+    cfg = with_sections(rigid_cfg, mission={"max_time_s": 45.0},
                 environment={"turbulence": {"enabled": True}, "gust": {"enabled": True},
                              "wind": {"model": "power_law", "speed_mps": 6.0, "from_direction_deg": 250.0}})
     s = summarize(run_inprocess(cfg, sensors=False))

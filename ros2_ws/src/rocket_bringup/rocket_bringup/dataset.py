@@ -73,8 +73,7 @@ def check_dispersion(cfg):
 def drawn_inputs(cfg, n_flights: int, flights=None, seed: int | None = None) -> dict:
     """The named draws of the given flights (every dispersed variable, and 'seed': each flight's own)."""
     from .batch import dispersion
-    seed = int(seed if seed is not None else (cfg.dispersion.seed if cfg.dispersion.seed is not None
-                                              else cfg.mission.seed))
+    seed = dispersion.run_seed(cfg, seed)
     out = dispersion.draws(cfg.dispersion, seed, n_flights, flights)
     out["seed"] = dispersion.turbulence_seeds(seed, n_flights, flights)
     return out
@@ -116,7 +115,7 @@ def flight_config(cfg, inputs: dict, name: str):
 def flight_messages(cfg, models=None):
     """Fly one mission in process and return (FlightResult, [(topic key, log time ns, CDR bytes)]): the
     dataset topics as the graph's nodes publish them and its recorder stamps them."""
-    from .inprocess import Models, run_inprocess
+    from .inprocess import run_inprocess
     from rocket_virtual_sensor.conversions import step_messages
     delays = {k: round(v * 1e9) for k, v in publish_delays_s(cfg).items()}
     out = []
@@ -127,7 +126,7 @@ def flight_messages(cfg, models=None):
             out.append(("events", None, cv.event_to_cdr(e)))
         for key, data in step_messages(sens):
             out.append((key, delays.get(key), data))
-    res = run_inprocess(cfg, on_step=on_step, models=models or Models(cfg))
+    res = run_inprocess(cfg, on_step=on_step, models=models)
     return res, out
 
 
@@ -136,7 +135,7 @@ def write_flight(cfg, folder: Path) -> dict:
     import yaml
 
     from rocket_core.results import summarize
-    from rocket_core.ros.qos import profile, qos_yaml
+    from rocket_core.ros.qos import offered_qos_yaml
 
     from .mcap_io import BagWriter, stamp_ns
     folder.mkdir(parents=True, exist_ok=True)
@@ -148,7 +147,7 @@ def write_flight(cfg, folder: Path) -> dict:
     bag.custom_data["dataset_flight"] = cfg.mission.name
     for key in TOPIC_KEYS:
         topic = TOPICS[key]
-        bag.add_topic(topic.name, topic.type, "".join(qos_yaml(profile(topic.qos)) for _ in topic.producers))
+        bag.add_topic(topic.name, topic.type, offered_qos_yaml(topic))
     for key, delay, data in messages:
         topic = TOPICS[key]
         # what a recorder in another process receives over DDS: the serialised payload padded with zeros to a

@@ -21,7 +21,7 @@ from rocket_msgs.msg import RunStatus, StepAck
 
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.participant import EXIT_OK, load_node_config, msg_class, spin_node, steady_timer
-from rocket_core.ros.qos import profile, qos_yaml
+from rocket_core.ros.qos import offered_qos_yaml, profile
 from rocket_core.schedule import ACK_EVERY, TOPICS, acknowledges, outputs_of, publish_delays_s
 
 from .mcap_io import BagWriter, stamp_ns
@@ -46,7 +46,7 @@ class RecorderNode(Node):
         delays = publish_delays_s(self.cfg)
         for key, topic in TOPICS.items():
             qos = profile(topic.qos)
-            self.bag.add_topic(topic.name, topic.type, "".join(qos_yaml(qos) for _ in topic.producers))
+            self.bag.add_topic(topic.name, topic.type, offered_qos_yaml(topic))
             delay_ns = round(delays.get(key, 0.0) * 1e9)
             self.create_subscription(msg_class(topic.type), topic.name, self._make_cb(key, topic.name, delay_ns), qos,
                                      raw=True)

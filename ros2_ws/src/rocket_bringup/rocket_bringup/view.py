@@ -66,9 +66,10 @@ def collect(mcap_path: Path, launch) -> dict:
     return collect_rows(read_topics(mcap_path), launch)
 
 
-def collect_rows(rows: dict, launch, truth_so_far=None) -> dict:
-    """The series of decoded rows (topic key -> the codec's flat values); the sensors' errors are taken against
-    `truth_so_far` = (times [s], ENU positions) where given (a live view: the truth so far), else against these rows'."""
+def collect_rows(rows: dict, launch, truth_before=None) -> dict:
+    """The series of decoded rows (topic key -> the codec's flat values). The sensors' errors are taken against
+    these rows' truth and, where given, `truth_before` = (times [s], ENU positions) (a live view: the truth of the
+    slices before this one, which a GNSS fix stamped at its time of validity may need)."""
     import pymap3d
     from rocket_core.ros.cdr import codec
     from rocket_core.ros.participant import msg_class
@@ -104,7 +105,9 @@ def collect_rows(rows: dict, launch, truth_so_far=None) -> dict:
     baro = rows["baro"]
     d["t_baro"] = _stamps(baro)
     d["pressure"] = _cols(baro, f["baro"]["fluid_pressure"])
-    truth_t, truth_p = (d["t"], d["position"]) if truth_so_far is None else truth_so_far
+    truth_t, truth_p = d["t"], d["position"]
+    if truth_before is not None:
+        truth_t, truth_p = np.concatenate([truth_before[0], truth_t]), np.vstack([truth_before[1], truth_p])
     truth_at = {round(t * 100): i for i, t in enumerate(truth_t)}        # steps of 10 ms at most
 
     def error_enu(t, enu):

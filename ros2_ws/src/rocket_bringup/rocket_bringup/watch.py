@@ -17,10 +17,8 @@ the view up until Ctrl-C.
 """
 from __future__ import annotations
 
-import argparse
 import os
 import signal
-import sys
 import threading
 import time
 from pathlib import Path
@@ -36,7 +34,7 @@ PATH_POINTS = 2000     # points of the paths drawn each second (the true one, th
 
 
 class Watcher:
-    """The node's state (ROS-free but for `attach`): rows in, Rerun slices out."""
+    """The viewer's state, ROS-free (the node is `_node`): raw messages in, Rerun slices out."""
 
     def __init__(self, cfg, rec):
         from rocket_core.ros.cdr import codec
@@ -46,7 +44,7 @@ class Watcher:
         self.codecs = {k: codec(msg_class(TOPICS[k].type)) for k in TOPIC_KEYS}
         self.pending = []           # (topic key, bytes) as they came: the callbacks only append
         self.lock = threading.Lock()     # one flush at a time (the flusher thread's and the last one)
-        self.truth_t, self.truth_p, self.ekf = [], [], []
+        self.truth_t, self.truth_p, self.ekf = np.zeros(0), np.zeros((0, 3)), np.zeros((0, 3))     # so far
         self.first = True
         self.logged = {k: 0 for k in TOPIC_KEYS}
         self.ended = None           # the run's end, as /lockstep/status said it
@@ -69,15 +67,11 @@ class Watcher:
         rows = {k: [] for k in TOPIC_KEYS}
         for key, data in raw:
             rows[key].append(self.codecs[key].decode(data))
-        launch = self.cfg.launch
-        part = collect_rows(rows, launch)
-        self.truth_t.extend(part["t"])
-        self.truth_p.extend(part["position"])
-        self.ekf.extend(part["nav_enu"])
-        truth = (np.asarray(self.truth_t), np.asarray(self.truth_p).reshape(-1, 3))
-        d = collect_rows(rows, launch, truth_so_far=truth)         # the sensors' errors against the truth so far
-        log_run(d, self.cfg.vehicle, first=self.first,
-                paths=(_thin(truth[1]), _thin(np.asarray(self.ekf).reshape(-1, 3))))
+        d = collect_rows(rows, self.cfg.launch, truth_before=(self.truth_t, self.truth_p))
+        self.truth_t = np.concatenate([self.truth_t, d["t"]])
+        self.truth_p = np.vstack([self.truth_p, d["position"]])
+        self.ekf = np.vstack([self.ekf, d["nav_enu"]])
+        log_run(d, self.cfg.vehicle, first=self.first, paths=(_thin(self.truth_p), _thin(self.ekf)))
         self.first = False
         for k, v in rows.items():
             self.logged[k] += len(v)
@@ -209,17 +203,3 @@ def run(args, cfg) -> int:
     sink, target = (("save", args.save) if args.save else ("connect", args.connect) if args.connect
                     else ("serve", None))
     return watch(cfg, sink, target, args.web_port, args.grpc_port, not args.no_browser)
-
-
-def main(argv=None) -> int:
-    from rocket_core.config import load_config
-    from .cli import default_config
-    ap = argparse.ArgumentParser(prog="rocket-twin watch", description=__doc__,
-                                 formatter_class=argparse.RawTextHelpFormatter)
-    add_arguments(ap)
-    args = ap.parse_args(argv)
-    return run(args, load_config(args.config or default_config()))
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -75,7 +75,14 @@ def derived_config(source: str | Path, out: str | Path, overrides: dict | None =
 
 def with_fields(cfg, section: str, **fields):
     """A validated copy of a MissionConfig with fields of one section replaced (in memory)."""
+    return with_sections(cfg, **{section: fields})
+
+
+def with_sections(cfg, **sections):
+    """A validated copy of a MissionConfig with fields of several sections replaced (in memory):
+    ``with_sections(cfg, mission={"max_time_s": 42.0}, structure={"coupling": "none"})``."""
     from .config import config_from_dict
     data = cfg.model_dump()
-    data[section].update(fields)
+    for section, fields in sections.items():
+        data[section].update(fields)
     return config_from_dict(data, base_dir=cfg.base_dir)

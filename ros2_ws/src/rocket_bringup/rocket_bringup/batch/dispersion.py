@@ -29,6 +29,13 @@ ATMOSPHERE_CODES = {"us76": 0.0, "mil_hdbk_310": 1.0, "hot_day": 2.0, "cold_day"
 _TINY = 1e-15
 
 
+def run_seed(cfg, seed: int | None = None) -> int:
+    """The seed of a dispersed run: the one given, else ``dispersion.seed``, else ``mission.seed``."""
+    if seed is not None:
+        return int(seed)
+    return int(cfg.dispersion.seed if cfg.dispersion.seed is not None else cfg.mission.seed)
+
+
 def dispersed_names(disp) -> list:
     """The dispersed variables, in catalogue order."""
     return [k for k in VARIABLES if k in disp.variables]

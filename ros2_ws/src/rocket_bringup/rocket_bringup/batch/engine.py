@@ -156,8 +156,8 @@ def run_monte_carlo(cfg, flights: int | None = None, sampler: str | None = None,
     else:   # at most dispersion.batch_size, and at least 4 tasks per worker so that the workers finish together
         w = workers if workers else (os.cpu_count() or 1)
         bs = max(1, min(disp.batch_size, math.ceil(n_total / (4 * w))))
-    seed = int(seed if seed is not None else (disp.seed if disp.seed is not None else cfg.mission.seed))
     cfg = cfg.model_copy(update={"dispersion": disp})
+    seed = dispersion.run_seed(cfg, seed)
     model = _model(cfg)
     t_warm = warm_up(model)
     t0 = time.perf_counter()

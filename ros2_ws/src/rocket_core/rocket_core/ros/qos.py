@@ -18,6 +18,11 @@ def topic_profile(key: str) -> QoSProfile:
     return profile(TOPICS[key].qos)
 
 
+def offered_qos_yaml(topic) -> str:
+    """A schedule topic's ``offered_qos_profiles`` in a recording: one item per producer (a TopicSpec)."""
+    return "".join(qos_yaml(profile(topic.qos)) for _ in topic.producers)
+
+
 def qos_yaml(p: QoSProfile) -> str:
     """One offered_qos_profiles item in rosbag2's version-9 YAML (string enums)."""
     rel = {ReliabilityPolicy.RELIABLE: "reliable", ReliabilityPolicy.BEST_EFFORT: "best_effort"}.get(
