@@ -593,9 +593,11 @@ def test_a_plain_rclpy_subscriber_reads_every_topic_of_a_live_run(tmp_path):
     # (each topic is matched on its own: from its first message on, nothing is lost)
     first = got["stamps"]["/rocket/state"][0]
     assert first <= 10 * 10_000_000
+    # the recorder's 'recorder:closed' (stamped 0, sent once the file is closed) heard once, apart from the steps'
+    # acknowledgements: counted among them, its stamp 0 hid a listener that joined after the step-0 one (a
+    # fresh-clone CI run failed so)
+    assert got["closed"] == [0]
     for topic, st in recorded.items():
-        if topic == "/lockstep/recorder_ack":
-            st = st + [0]                     # 'recorder:closed', sent once the file is closed
         heard = sorted(got["stamps"][topic])
         since = heard[0] if heard and topic not in LATCHED else 0
         assert since <= 50 * 10_000_000, topic                           # matched within the first 0.5 s

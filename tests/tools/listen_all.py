@@ -29,6 +29,7 @@ def main():
         r, q = t.transform.translation, t.transform.rotation
         return [t.header.frame_id, t.child_frame_id, r.x, r.y, r.z, q.x, q.y, q.z, q.w]
     done = {"at": None}
+    closed = []
 
     def make_cb(key, name):
         def cb(msg):
@@ -51,6 +52,8 @@ def main():
                 poses["tf"][stamps[name][-1]] = [tf_row(t) for t in msg.transforms]
             elif key == "tf_static":
                 poses["static"] += [tf_row(t) for t in msg.transforms]
+            elif key == "recorder_ack" and msg.participant == "recorder:closed":
+                closed.append(stamps[name].pop())         # stamped 0: kept apart from the steps' acks
             elif key == "status" and msg.status != 0:
                 done["at"] = time.monotonic()
         return cb
@@ -64,7 +67,7 @@ def main():
         if done["at"] is not None and time.monotonic() - done["at"] > 2.0:   # let the last messages in
             break
     with open(out_path, "w") as f:
-        json.dump({"stamps": stamps, "seen": seen, "poses": poses}, f)
+        json.dump({"stamps": stamps, "seen": seen, "poses": poses, "closed": closed}, f)
     node.destroy_node()
     rclpy.try_shutdown()
 
