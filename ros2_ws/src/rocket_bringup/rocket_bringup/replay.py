@@ -87,8 +87,9 @@ class Controls:
     (while paused), q = stop. ``gate(log_ns)`` is called before each message: it returns at once while
     playing, and otherwise holds until the user lets the message go, returning the seconds it held."""
 
-    def __init__(self, stream=None, say=None):
+    def __init__(self, stream=None, say=None, alive=None):
         self.stream = stream if stream is not None else sys.stdin
+        self.alive = alive or (lambda: True)     # False once the process is shutting down (SIGTERM, SIGINT)
         self.say = say or (lambda text: print(text, file=sys.stderr, flush=True))
         self.cond = threading.Condition()
         self.paused = False
@@ -138,7 +139,7 @@ class Controls:
 
     def gate(self, log_ns: int) -> float:
         with self.cond:
-            if self.quit:
+            if self.quit or not self.alive():
                 raise Stop
             if log_ns == self.last_ns:
                 return 0.0           # the rest of an instant already begun: a pause or a step ends on its boundary
@@ -146,9 +147,9 @@ class Controls:
             if self.paused:
                 t0 = time.monotonic()
                 self.say(f"replay: paused at t = {log_ns * 1e-9:.3f} s")
-                while not self.quit and self.paused and not self.steps:
+                while not self.quit and self.paused and not self.steps and self.alive():
                     self.cond.wait(0.1)
-                if self.quit:
+                if self.quit or not self.alive():
                     raise Stop
                 if self.paused:      # a step: this instant, then paused again
                     self.steps -= 1
@@ -246,17 +247,18 @@ def replay(path: Path, options: ReplayOptions | None = None, log=print) -> Repla
             time.sleep(0.05)
         kept = [m for m in messages if m[1] in pubs and o.in_window(m[0])]
         in_flight = {}
-        ctl = Controls().start() if o.keys else None
+        ctl = Controls(alive=rclpy.ok).start() if o.keys else None     # a paused replay still ends on SIGTERM
         try:
             _play(o, kept, pubs, channels, res, ctl, in_flight)
         except Stop:
-            log(f"replay: stopped (q) at t = {res.stopped_at_s:.3f} s")
+            log(f"replay: stopped ({'q' if rclpy.ok() else 'signal'}) at t = {res.stopped_at_s:.3f} s")
         finally:
             if ctl is not None:
                 ctl.close()
-        for p in pubs.values():
-            p.wait_for_all_acked(Duration(seconds=5.0))
-        time.sleep(0.2)
+        if rclpy.ok():              # (after a signal the context is gone: nothing more goes out)
+            for p in pubs.values():
+                p.wait_for_all_acked(Duration(seconds=5.0))
+            time.sleep(0.2)
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
