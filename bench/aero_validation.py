@@ -63,6 +63,15 @@ def increments_markdown(rows) -> str:
     return "\n".join(lines) + "\n"
 
 
+def base_markdown(rows) -> str:
+    lines = ["", "Diagnostic, not in the bars: the base pressure coefficient the Basic Finner's measured C_X leaves for its",
+             "blunt bases (the body's base and the fins' trailing edges, 1.41 of A_ref) once the twin's friction, nose and",
+             "wave drag are taken off, beside the vacuum limit -2 / (gamma M^2) and the twin's own (Fleeman).", "",
+             "| Mach | implied C_p,base | vacuum limit | twin |", "| --- | --- | --- | --- |"]
+    lines += [f"| {m:.2f} | {cp:.3f} | {vac:.3f} | {twin:.3f} |" for m, cp, vac, twin in rows]
+    return "\n".join(lines) + "\n"
+
+
 def figure(table, path):
     configs = list(dict.fromkeys(r["config"] for r in table))
     fig, axs = plt.subplots(2, len(configs), figsize=(4.2 * len(configs), 6.4), sharex="col")
@@ -89,16 +98,19 @@ def figure(table, path):
 def main():
     table = rows(v.all_points(DATA))
     inc = v.fin_increments(v.load(DATA, "arcas.yaml"))
+    budget = v.base_budget(v.load(DATA, "basic_finner.yaml"))
     (DATA / "results.json").write_text(json.dumps(dict(
         command="python bench/aero_validation.py", bars=dict(cn_alpha="15 % (25 % for 0.9 <= M < 1.3)",
                                                             cp="0.3 calibres", ca="20 %"),
         points=table, notes=v.NOTES,
         fin_increments=[dict(config=c, mach=m, body_data=b, body_twin=bt, fins_data=f, fins_twin=ft)
-                        for c, m, b, bt, f, ft in inc]), indent=1))
-    (DATA / "results.md").write_text(markdown(table) + increments_markdown(inc))
+                        for c, m, b, bt, f, ft in inc],
+        base_budget=[dict(mach=m, implied_cp_base=cp, vacuum=vac, twin=tw) for m, cp, vac, tw in budget]), indent=1))
+    text = markdown(table) + increments_markdown(inc) + base_markdown(budget)
+    (DATA / "results.md").write_text(text)
     figure(table, DATA / "validation.png")
     n_miss = sum(1 for r in table if r["misses"])
-    print(markdown(table) + increments_markdown(inc))
+    print(text)
     print(f"{len(table)} points, {n_miss} with a quantity outside its bar; docs/validation/results.*")
 
 

@@ -85,3 +85,17 @@ def test_the_body_alone_follows_the_fins_off_measurements_from_mach_1_8():
     far = [r for r in rows if r[1] >= 1.8]
     assert len(far) == 10
     assert max(abs(twin - data) for _, _, data, twin, _, _ in far) < 0.25
+
+
+def test_the_basic_finners_missing_axial_force_is_not_its_base_alone():
+    """Reason (E) checked: a base cannot fall below vacuum (C_p >= -2 / (gamma M^2)), yet what the range's C_X
+    leaves for the blunt bases after the twin's friction, nose and wave drag is past that limit from Mach 3.7 and
+    within 5 % of it at 3.15: the deficit is in the other terms (or the fins' thickness), not the base pressure."""
+    budget = v.base_budget(v.load(DATA, "basic_finner.yaml"))
+    assert len(budget) == 8
+    for m, implied, vacuum, twin in budget:
+        assert twin > implied                      # Fleeman's base is weaker than the data leave everywhere
+        if m > 3.5:
+            assert implied < vacuum
+        elif m > 3.0:
+            assert implied < 0.95 * vacuum

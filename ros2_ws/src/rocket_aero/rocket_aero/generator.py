@@ -30,7 +30,7 @@ from rocket_core.jit import kernel
 from .database import AeroDatabase
 from .interference import k_bw, k_wb, supersonic_carryover
 from .structure import hermite
-from .supersonic import body_normal_force_distribution, fin_supersonic_slope
+from .supersonic import body_normal_force_distribution, fin_supersonic_slope, section_lift_factor
 
 GAMMA = 1.4
 # NASA TR-R-100 von Karman (Haack C=0) nose pressure drag at fineness 3 (physics-notes 5.3)
@@ -82,19 +82,29 @@ def _fin_cna_sub(m, fins: FinPlanform, a_ref):
     return 2.0 * math.pi * (s2 / a_ref) / (1.0 + math.sqrt(1.0 + (beta * s2 / (fins.area * gc)) ** 2))
 
 
-def _fin_cna_sup(m, fins: FinPlanform, a_ref):
-    """Linear thin-wing theory per fin, both surfaces (rocket_aero.supersonic)."""
-    return (fins.area / a_ref) * fin_supersonic_slope(m, fins.span, fins.root_chord, fins.tip_chord,
-                                                      fins.sweep_length)
+def _fin_cna_sup(m, fins: FinPlanform, a_ref, rise=0.0):
+    """Linear thin-wing theory per fin, both surfaces, times the section's second-order factor (a wedge's
+    blunt trailing edge of ``rise`` = t / c; rocket_aero.supersonic)."""
+    slope = fin_supersonic_slope(m, fins.span, fins.root_chord, fins.tip_chord, fins.sweep_length)
+    if rise > 0.0:
+        slope *= section_lift_factor(m, math.atan2(fins.sweep_length, fins.span), rise)
+    return (fins.area / a_ref) * slope
 
 
-def fin_cna_single(m, fins: FinPlanform, a_ref):
+def fin_cna_single(m, fins: FinPlanform, a_ref, rise=0.0):
     """Normal-force slope of one fin [1/rad on A_ref] across Mach: Diederich up to Mach 1, linear theory
-    bounded by slender-wing theory above (rocket_aero.supersonic.fin_supersonic_slope); both give
-    slender-wing theory, pi s^2 / A_ref per fin, at Mach 1."""
+    bounded by slender-wing theory above (rocket_aero.supersonic.fin_supersonic_slope), with the section's
+    second-order effect (``rise``: the thickness the section gains from leading to trailing edge over the
+    chord, section_rise); both give slender-wing theory, pi s^2 / A_ref per fin, at Mach 1."""
     if m <= 1.0:
         return _fin_cna_sub(m, fins, a_ref)
-    return _fin_cna_sup(m, fins, a_ref)
+    return _fin_cna_sup(m, fins, a_ref, rise)
+
+
+def section_rise(section: str, thickness: float, mac: float) -> float:
+    """The thickness a section gains from its leading to its trailing edge, over the chord (the mean
+    aerodynamic chord): a wedge's full thickness; none for closed sections and the flat plate."""
+    return thickness / mac if section == "wedge" else 0.0
 
 
 def fin_cp_fraction(m, fins: FinPlanform):
@@ -232,6 +242,7 @@ class Generator:
         self.mass_model = mass_model
         fc = v.fins               # the cross-section (fin_section_cd's arguments)
         self.section = (fc.section, fc.leading_edge, fc.trailing_edge, fc.chamfer_chord_fraction)
+        self.rise = section_rise(fc.section, self.fins.thickness, self.fins.mac)
         self.cant = math.radians(v.fins.cant_deg)
         self._dist_cache = {}          # Mach -> linear-theory body distribution
 
@@ -246,7 +257,7 @@ class Generator:
         f = self.fins
         n = f.count
         mult = (n / 2.0 if n >= 3 else 1.0) * {5: 0.948, 6: 0.913, 7: 0.854, 8: 0.810}.get(n, 1.0)
-        cna_w = mult * fin_cna_single(m, f, self.a_ref)            # the fins alone (panels joined)
+        cna_w = mult * fin_cna_single(m, f, self.a_ref, self.rise)   # the fins alone (panels joined)
         x_f = f.root_le_x + f.mac_le_x + fin_cp_fraction(m, f) * f.mac
         tau = f.body_radius / (f.body_radius + f.span)
         share, shift = supersonic_carryover(m, f.body_radius, f.root_chord, self.afterbody)
@@ -363,6 +374,10 @@ class Generator:
 
     def drag0(self, m, power_on: bool):
         """Zero-incidence drag coefficient on A_ref (at the reference Reynolds number)."""
+        return sum(self.drag_terms(m, power_on).values())
+
+    def drag_terms(self, m, power_on: bool) -> dict:
+        """drag0's build-up on A_ref: friction, nose, base, boattail, fin_le, fin_te, wave, buttons."""
         o, f, a_ref = self.out, self.fins, self.a_ref
         _, cd_fric = self.friction(m)
         cd_nose = nose_pressure_cd(m, o.nose_length / self.d, o.nose_shape)
@@ -386,7 +401,8 @@ class Generator:
         rb = self.vehicle.rail_buttons
         ratio = rb.height_m / rb.diameter_m
         cd_buttons = (max(1.3 - 0.3 * ratio, 1.0) * stagnation_cd(m) * rb.count * rb.diameter_m * rb.height_m / a_ref)
-        return cd_fric + cd_nose + cd_base + cd_bt + cd_fin_le + cd_fin_te + cd_wave + cd_buttons
+        return dict(friction=cd_fric, nose=cd_nose, base=cd_base, boattail=cd_bt, fin_le=cd_fin_le,
+                    fin_te=cd_fin_te, wave=cd_wave, buttons=cd_buttons)
 
     # ------------------------------------------------------------------ damping
     def damping(self, m, x_cg):
@@ -405,7 +421,7 @@ class Generator:
         if m < 0.9:
             cna0 = 2 * math.pi / math.sqrt(1 - m * m)
         elif m > 1.5:
-            cna0 = 4.0 / math.sqrt(m * m - 1)
+            cna0 = 4.0 / math.sqrt(m * m - 1) * section_lift_factor(m, 0.0, self.rise)   # strips: 2-D
         else:
             lo, hi = 2 * math.pi / math.sqrt(1 - 0.81), 4.0 / math.sqrt(1.25)
             cna0 = lo + (hi - lo) * (m - 0.9) / 0.6
@@ -417,7 +433,7 @@ class Generator:
         """Roll moment coefficient per rad of fin cant: Barrowman's, with his interference 1 + r/(s + r) (the
         slender-body factors above are those of lift at incidence, not of a fin's own deflection)."""
         f = self.fins
-        cna1 = fin_cna_single(m, f, self.a_ref)
+        cna1 = fin_cna_single(m, f, self.a_ref, self.rise)
         kt = 1.0 + f.body_radius / (f.span + f.body_radius)
         return f.count * (f.mac_span_y + f.body_radius) * kt * cna1 * self.cant / self.d
 

@@ -155,3 +155,36 @@ def fin_supersonic_slope(mach: float, span: float, root_chord: float, tip_chord:
     d1 = (_linear_fin_slope(beta_v + e, span, root_chord, tip_chord, sweep_length) - y1) / e
     n, _ = hermite(beta / beta_v, beta_v)            # zero slope at beta = 0 (slender-wing theory's flat top)
     return float(n @ (slender, 0.0, y1, d1))
+
+
+def section_lift_factor(mach: float, sweep_le: float, rise: float, gamma: float = 1.4) -> float:
+    """The cross-section's effect on the supersonic lift slope: Busemann's second-order theory, 2-D, in the
+    plane normal to the leading edge (simple sweep theory, M_n = M cos(Lambda_LE)).
+
+    Surface pressure to second order in the flow deflection theta: C_p = C_1 theta + C_2 theta^2, C_1 =
+    2 / beta, C_2 = ((gamma + 1) M^4 - 4 beta^2) / (2 beta^4) (Liepmann and Roshko, *Elements of
+    Gasdynamics*, sec. 4.15). At incidence alpha a surface deflects the flow by its slope y' -/+ alpha, so
+    the lift per chord is int (2 C_1 alpha + 4 C_2 alpha y') dx / c = 2 C_1 alpha + 4 C_2 alpha (y(c) -
+    y(0)) / c: a closed section (airfoil, double wedge, hexagonal) or a flat plate gets nothing, a wedge
+    whose blunt trailing edge has the thickness t gets c_l,alpha / (4 / beta) = 1 + (C_2 / C_1) t / c.
+    ``rise``: that trailing-edge thickness over the chord, in the streamwise plane (0: no effect).
+
+    Validity: the series in theta / beta fails as the normal Mach number nears 1 (C_2 / C_1 grows as
+    beta_n^-3); from beta_n = 1 (M_n = sqrt 2) down to the sonic leading edge the coefficient is held at its
+    beta_n = 1 value and the effect taken linearly in beta_n to none at beta_n = 0, where the section's effect
+    is beyond linearised theory (there the exact oblique-shock value is larger: 1.18 against 1.09 at Mach 1.3,
+    t/c = 0.08). A subsonic leading edge gets no factor. Against the exact oblique-shock pressure of a wedge
+    (tested) the factor is within 1.3 % from Mach 1.5 to 4.3 at t/c = 0.04 and 0.08, low by the third-order
+    term left out."""
+    if rise <= 0.0:
+        return 1.0
+    cos = math.cos(sweep_le)
+    mn = mach * cos
+    if mn <= 1.0:
+        return 1.0
+    bn = math.sqrt(mn * mn - 1.0)
+    be = max(bn, 1.0)
+    mne2 = 1.0 + be * be
+    c2_over_c1 = ((gamma + 1.0) * mne2 * mne2 - 4.0 * be * be) / (4.0 * be ** 3)
+    return 1.0 + min(bn, 1.0) * c2_over_c1 * rise / cos
+

@@ -25,7 +25,7 @@ import yaml
 from rocket_core.config import AeroCfg
 from rocket_core.config_vehicle import BodyCfg, BoattailCfg, FinsCfg, NoseCfg, RailButtonsCfg
 
-from .generator import FIN_TERMS, Generator
+from .generator import FIN_TERMS, Generator, base_cd
 
 IN = 0.0254
 # machined and polished metal models (ASSUMED: the reports give no roughness)
@@ -165,7 +165,6 @@ KNOWN_MISSES = [
     ("arcas_short", 0.95, 1.05, "cp", "B"),
     ("arcas_short", 1.1, 1.6, "cn_alpha", "C"), ("arcas_long", 1.1, 1.6, "cn_alpha", "C"),
     ("arcas_short", 1.4, 1.9, "cp", "C"), ("arcas_long", 1.7, 2.4, "cp", "C"),
-    ("basic_finner", 2.0, 4.0, "cn_alpha", "D"),
     ("basic_finner", 1.5, 3.5, "ca", "E"),
 ]
 NOTES = {
@@ -179,10 +178,12 @@ NOTES = {
          "1.2 (shocks on the long body); the model moves it smoothly and sits aft throughout, as in (A)",
     "C": "low supersonic, swept fins: linear theory with tip losses (the leading edge supersonic from Mach 1.16) "
          "overshoots the measured slope, which stays nearly flat from Mach 1.0 to 1.5",
-    "D": "supersonic, unswept fins of aspect ratio 2 at the base: the twin 13 to 21 % low (linear theory with "
-         "tip losses; the range's slope falls more slowly with Mach); the CP within 0.21 calibre throughout",
-    "E": "zero-yaw axial force 23 to 26 % low from Mach 1.8 to 3.2 (15 to 18 % elsewhere): the blunt base "
-         "(Fleeman's 0.25/M) and the wedge fins' blunt trailing edges are the likely share; not examined further",
+    "E": "zero-yaw axial force 23 to 26 % low from Mach 1.8 to 3.2 (15 to 18 % elsewhere). Not the base alone: "
+         "what the data leave for the body's base and the fins' blunt trailing edges after the twin's friction, "
+         "nose and wave drag is a base pressure coefficient of -0.24 at Mach 1.8, -0.14 at 3.15 and -0.09 at "
+         "4.3, at or past the vacuum limit 2 / (gamma M^2) (-0.14, -0.08) from Mach 3 up; the fins' 0.08 "
+         "calibre may be their half-thickness (the source's transcriber leaves it open), which would double the "
+         "trailing edges' base area and quadruple their wave drag; not resolved",
 }
 
 
@@ -243,6 +244,22 @@ def fin_increments(data):
             total_twin = _fit_slope(a_on, [_model_cn(gen, m, math.radians(a)) for a in a_on])
             body_twin_on = _fit_slope(a_on, [_model_cn(gen, m, math.radians(a), FIN_TERMS) for a in a_on])
             out.append((config["id"], m, body, body_twin, total - body, total_twin - body_twin_on))
+    return out
+
+
+def base_budget(data):
+    """A diagnostic of the Basic Finner's zero-yaw C_X: the base pressure coefficient the measurement leaves for
+    the blunt bases (the body's base and the fins' trailing edges, power off) once the twin's other terms are
+    taken off, beside the vacuum limit -2 / (gamma M^2) and the twin's own (Fleeman).
+    [(mach, implied C_p,base, vacuum, the twin's)]."""
+    gen = _generator(basic_finner(data))
+    o, f = gen.out, gen.fins
+    base_area = (math.pi * o.aft_radius ** 2 + f.count * f.thickness * f.span) / gen.a_ref
+    out = []
+    for m, _, cx0, _, _ in data["points"]:
+        terms = gen.drag_terms(m, False)
+        rest = sum(c for name, c in terms.items() if name not in ("base", "fin_te"))
+        out.append((m, -(cx0 - rest) / base_area, -2.0 / (1.4 * m * m), -base_cd(m)))
     return out
 
 

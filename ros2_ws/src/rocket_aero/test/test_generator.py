@@ -200,6 +200,69 @@ def test_the_cross_sections_drag_in_the_vehicle(mission):
     assert biconvex.drag0(m, False) - dw.drag0(m, False) == pytest.approx(wave(16 / 3) - wave(4.0), rel=1e-9)
 
 
+def _oblique_shock_cp(mach, theta, gamma=1.4):
+    """Exact pressure coefficient behind the weak oblique shock that turns the flow by theta (the theta-beta-M
+    relation solved for the shock angle; Anderson, Modern Compressible Flow, eqs. 4.7 and 4.17)."""
+    from scipy.optimize import brentq
+
+    def residual(b):
+        m2s = (mach * math.sin(b)) ** 2
+        return math.tan(theta) - 2.0 / math.tan(b) * (m2s - 1.0) / (mach * mach * (gamma + math.cos(2 * b)) + 2.0)
+    mu = math.asin(1.0 / mach)
+    grid = [mu + 1e-12 + i * (0.5 * math.pi - mu) / 4000 for i in range(4001)]
+    vals = [residual(b) for b in grid]
+    i = next(i for i in range(4000) if vals[i] * vals[i + 1] <= 0.0)     # the first root: the weak shock
+    b = brentq(residual, grid[i], grid[i + 1], xtol=1e-15)
+    p_ratio = 1.0 + 2.0 * gamma / (gamma + 1.0) * ((mach * math.sin(b)) ** 2 - 1.0)
+    return (p_ratio - 1.0) / (0.5 * gamma * mach * mach)
+
+
+@pytest.mark.parametrize("tc", [0.04, 0.08])
+@pytest.mark.parametrize("mach", [1.5, 2.0, 3.0, 4.3])
+def test_a_wedge_sections_lift_factor_follows_the_exact_oblique_shocks(mach, tc):
+    """A wedge section (sharp leading edge, flat faces, blunt base) at incidence alpha: both faces turn the flow
+    through oblique shocks, by delta +- alpha, delta = atan(t / 2c), so c_l,alpha = 2 dC_p/dtheta at delta exactly;
+    over Ackeret's 4 / beta that is the section's factor. Busemann's second order is within 1.5 % of it, and the
+    thickness raises the slope (by 5 to 20 % here)."""
+    from rocket_aero.supersonic import section_lift_factor
+    delta, h = math.atan(tc / 2.0), 1e-6
+    dcp = (_oblique_shock_cp(mach, delta + h) - _oblique_shock_cp(mach, delta - h)) / (2 * h)
+    exact = 2.0 * dcp / (4.0 / math.sqrt(mach * mach - 1.0))
+    factor = section_lift_factor(mach, 0.0, tc)
+    assert 1.04 < exact < 1.25
+    assert factor == pytest.approx(exact, rel=0.015)
+
+
+def test_only_an_open_section_changes_the_fins_slope(mission):
+    """Busemann's second-order lift depends on the thickness a section gains from leading to trailing edge:
+    nothing for the closed sections and the flat plate at any Mach number, the wedge's factor above Mach 1
+    (times the whole fin term and its carry-over), nothing subsonic; continuous at the sonic leading edge."""
+    from rocket_aero.supersonic import section_lift_factor
+    from rocket_core.config_tools import with_fields
+    cfg, mm = mission
+    fins = cfg.vehicle.fins.model_dump(exclude_unset=True)
+    fins.pop("leading_edge")
+
+    def fin_terms(m, **section):
+        g = Generator.from_config(with_fields(cfg, "vehicle", fins={**fins, **section}), mm)
+        return sum(c for name, c, _ in g.components(m) if name in ("fins", "carryover")), g
+    for m in (0.6, 1.05, 1.6, 2.6):
+        flat = fin_terms(m, section="flat_plate")[0]
+        assert fin_terms(m, section="double_wedge")[0] == pytest.approx(flat, rel=1e-12)
+        assert fin_terms(m, section="airfoil")[0] == pytest.approx(flat, rel=1e-12)
+        assert fin_terms(m, section="hexagonal", chamfer_chord_fraction=0.2)[0] == pytest.approx(flat, rel=1e-12)
+        wedge, g = fin_terms(m, section="wedge")
+        sweep_le = math.atan2(g.fins.sweep_length, g.fins.span)
+        expect = section_lift_factor(m, sweep_le, g.fins.thickness / g.fins.mac) if m > 1 else 1.0
+        assert wedge == pytest.approx(flat * expect, rel=1e-12)
+    assert fin_terms(2.6, section="wedge")[0] > 1.005 * fin_terms(2.6, section="flat_plate")[0]
+    # the Ad Astra II's 62 deg leading edge is sonic at Mach 2.145: the factor leaves 1 there continuously
+    sweep_le = math.atan2(0.370, 0.195)
+    m_sonic = 1.0 / math.cos(sweep_le)
+    assert section_lift_factor(m_sonic * 0.999, sweep_le, 0.02) == 1.0
+    assert section_lift_factor(m_sonic * 1.0001, sweep_le, 0.02) == pytest.approx(1.0, abs=1e-3)
+
+
 # ---------------------------------------------------------------------------- fin-body interference
 def test_interference_factors_are_the_slender_body_potential_integrals():
     """K_W(B) and K_B(W) at r/s_m = 0.25, 0.5 and 0.75 against slender-body theory's cross-flow potential,
