@@ -172,16 +172,14 @@ def fin_le_cd(m, le="rounded"):
 # c_d = (2 / beta) * the chord mean of the squared surface slopes, both surfaces (Anderson, Modern Compressible
 # Flow, sec. 4.15; Liepmann and Roshko 8.5). double wedge: slopes +-t/c, K = 4; biconvex (parabolic arc, the
 # 'airfoil'): K = 16/3; wedge: slopes +-t/(2c) over the chord, K = 1; hexagonal with chamfers of f c at each
-# edge: slopes +-t/(2 f c) over 2 f c, K = 2/f (4 at f = 1/2, the double wedge)
-WAVE_K = {"double_wedge": 4.0, "airfoil": 16.0 / 3.0, "wedge": 1.0}
-FLAT_PLATE_WAVE_K = 4.0     # the generator's term since the start (see fin_section_cd)
+# edge: slopes +-t/(2 f c) over 2 f c, K = 2/f (4 at f = 1/2, the double wedge); flat plate: its faces have no
+# slope, K = 0 (its blunt edges' drag is their pressure drag, fin_section_cd)
+WAVE_K = {"double_wedge": 4.0, "airfoil": 16.0 / 3.0, "wedge": 1.0, "flat_plate": 0.0}
 
 
 def fin_wave_k(section: str, chamfer: float | None = None) -> float:
     if section == "hexagonal":
         return 2.0 / chamfer
-    if section == "flat_plate":
-        return FLAT_PLATE_WAVE_K
     return WAVE_K[section]
 
 
@@ -190,9 +188,9 @@ def fin_section_cd(m, section="flat_plate", leading_edge="rounded", trailing_edg
     drag factor K of c_d,wave = K (t/c)^2 / beta on their planform area, of a fin cross-section.
 
     flat_plate: the blunt edges' pressure drag (OpenRocket: a rounded leading edge, fin_le_cd; a trailing
-    edge's base drag, half of it where rounded) and K = 4. Linear theory gives no wave drag for the flat part,
-    the blunt edges' own drag being their pressure drag; the 4 (t/c)^2 / beta term is the generator's since the
-    start and stays until its rework re-flies the Ad Astra II beside today's figures (issue 15).
+    edge's base drag, half of it where rounded) and K = 0: linear theory gives the flat faces no wave drag, the
+    blunt edges' own drag being their pressure drag (OpenRocket's build-up; until issue 15 the generator added
+    4 (t/c)^2 / beta, the double wedge's, on top: 1.2 % of the Ad Astra II's apogee).
     airfoil, double_wedge, hexagonal: sharp closed edges (no edge pressure drag; the wave drag is the
     supersonic pressure drag of the whole section). wedge: a sharp leading edge and a blunt trailing edge of
     the full thickness (its base drag, base_cd)."""

@@ -145,15 +145,19 @@ def _half_thickness(section, x, chamfer=None):
         return 0.5 * x
     if section == "hexagonal":
         return 0.5 * np.minimum(1.0, np.minimum(x, 1.0 - x) / chamfer)
+    if section == "flat_plate":                 # flat faces between its blunt edges
+        return np.full_like(x, 0.5)
     raise ValueError(section)
 
 
 @pytest.mark.parametrize("section,chamfer", [("double_wedge", None), ("airfoil", None), ("wedge", None),
-                                             ("hexagonal", 0.5), ("hexagonal", 0.2), ("hexagonal", 0.05)])
+                                             ("hexagonal", 0.5), ("hexagonal", 0.2), ("hexagonal", 0.05),
+                                             ("flat_plate", None)])
 def test_each_cross_section_has_ackerets_wave_drag(section, chamfer):
     """Linear supersonic theory: c_d = (2 / beta) * integral of (dy_u/dx)^2 + (dy_l/dx)^2 over the chord
     (Anderson, Modern Compressible Flow, 4.15), integrated here from each section's drawn shape; the double
-    wedge's textbook 4 (t/c)^2 / beta (t/c = 0.1 at Mach 2: 0.0231) among them."""
+    wedge's textbook 4 (t/c)^2 / beta (t/c = 0.1 at Mach 2: 0.0231) among them; the flat plate's faces none
+    (its blunt edges have their pressure drag instead)."""
     import numpy as np
     from rocket_aero.generator import fin_section_cd, fin_wave_cd
     tau, m = 0.1, 2.0
@@ -161,7 +165,11 @@ def test_each_cross_section_has_ackerets_wave_drag(section, chamfer):
     slope = np.gradient(tau * _half_thickness(section, x, chamfer), x)
     want = 2.0 / math.sqrt(m * m - 1.0) * 2.0 * float(np.trapezoid(slope ** 2, x))     # both surfaces, symmetric
     le, te, k = fin_section_cd(m, section, chamfer=chamfer)
-    assert fin_wave_cd(m, k, tau) == pytest.approx(want, rel=2e-3)
+    assert fin_wave_cd(m, k, tau) == pytest.approx(want, rel=2e-3, abs=1e-12)
+    if section == "flat_plate":
+        assert le == pytest.approx(1.214 - 0.502 / m ** 2 + 0.1095 / m ** 4)   # rounded (OpenRocket)
+        assert te == pytest.approx(0.5 * 0.25 / m)                            # half the base drag, rounded
+        return
     assert le == 0.0                                   # sharp leading edges: their drag is the wave drag
     assert te == (pytest.approx(0.25 / m) if section == "wedge" else 0.0)    # the wedge's blunt base (Fleeman)
     if section == "double_wedge":
