@@ -56,6 +56,8 @@ def test_nominal_batch_flight_equals_the_in_process_runner(rigid_cfg, nominal_in
     out = m.run(m.nominal_draws(1))
     got = results_table(out)
     assert got["status"][0] == OK
+    print(f"\nbatch: apogee {float(got['apogee_m'][0])!r} m, touchdown {float(got['touchdown_time_s'][0])!r} s; "
+          f"in process: apogee {s.apogee_m!r} m, touchdown {s.touchdown_time_s!r} s")
     for key in ("apogee_m", "apogee_time_s", "max_speed_mps", "max_mach", "max_dynamic_pressure_pa",
                 "max_alpha_ascent_deg", "rail_exit_time_s", "rail_exit_speed_mps", "burnout_time_s",
                 "drogue_deploy_time_s", "main_deploy_time_s", "touchdown_time_s", "touchdown_latitude_deg",
@@ -249,7 +251,7 @@ def test_a_mission_the_batch_path_cannot_fly_is_refused_by_name(default_cfg):
 def test_turbulence_gust_and_wind_fly_the_same_through_the_batch_path(rigid_cfg):
     """Moderate turbulence, the 1-cosine gust and a power-law wind over the ascent: the batch kernel draws
     the same turbulence stream (numba's Generator reproduces numpy's) and agrees with the in-process runner;
-    a turbulent flight amplifies the last-bit differences of the compiled maths (measured 4e-10)."""
+    a turbulent flight amplifies the last-bit differences of the compiled maths (measured 1.8e-10, 2026-12-18)."""
     from rocket_bringup.inprocess import run_inprocess
     cfg = with_sections(rigid_cfg, mission={"max_time_s": 45.0},
                 environment={"turbulence": {"enabled": True}, "gust": {"enabled": True},
