@@ -182,8 +182,8 @@ NOTES = {
          "what the data leave for the body's base and the fins' blunt trailing edges after the twin's friction, "
          "nose and wave drag is a base pressure coefficient of -0.24 at Mach 1.8, -0.14 at 3.15 and -0.09 at "
          "4.3, at or past the vacuum limit 2 / (gamma M^2) (-0.14, -0.08) from Mach 3 up; the fins' 0.08 "
-         "calibre may be their half-thickness (the source's transcriber leaves it open), which would double the "
-         "trailing edges' base area and quadruple their wave drag; not resolved",
+         "calibre may be their half-thickness (the source's transcriber had not confirmed which), which would "
+         "double the trailing edges' base area and quadruple their wave drag; not resolved",
 }
 
 
