@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 from functools import cached_property
+from typing import NamedTuple
 
 import numpy as np
 
@@ -82,29 +83,42 @@ def _fin_cna_sub(m, fins: FinPlanform, a_ref):
     return 2.0 * math.pi * (s2 / a_ref) / (1.0 + math.sqrt(1.0 + (beta * s2 / (fins.area * gc)) ** 2))
 
 
-def _fin_cna_sup(m, fins: FinPlanform, a_ref, rise=0.0):
-    """Linear thin-wing theory per fin, both surfaces, times the section's second-order factor (a wedge's
-    blunt trailing edge of ``rise`` = t / c; rocket_aero.supersonic)."""
-    slope = fin_supersonic_slope(m, fins.span, fins.root_chord, fins.tip_chord, fins.sweep_length)
-    if rise > 0.0:
-        slope *= section_lift_factor(m, math.atan2(fins.sweep_length, fins.span), rise)
+class SectionShape(NamedTuple):
+    """What the fins' lift slope takes from the cross-section (section_shape)."""
+    rise: float = 0.0        # the thickness gained from leading to trailing edge, over the chord (wedge: t/c)
+    le_slope: float = 0.0    # the leading-edge faces' slope dy/dx, streamwise (flat plate: 0)
+
+
+FLAT = SectionShape()
+
+
+def section_shape(section: str, thickness: float, mac: float, chamfer: float | None = None) -> SectionShape:
+    """A section's rise and leading-edge face slope at t/c = thickness / mean aerodynamic chord, drawn as for
+    the wave drag: double wedge t/c, wedge t/(2c), hexagonal t/(2 f c), biconvex 2 t/c at the leading edge;
+    a wedge rises by its full thickness, the closed sections and the flat plate by none."""
+    tau = thickness / mac
+    le = {"double_wedge": tau, "wedge": 0.5 * tau, "airfoil": 2.0 * tau, "flat_plate": 0.0,
+          "hexagonal": 0.5 * tau / chamfer if chamfer else 0.0}[section]
+    return SectionShape(tau if section == "wedge" else 0.0, le)
+
+
+def _fin_cna_sup(m, fins: FinPlanform, a_ref, shape=FLAT):
+    """Linear thin-wing theory per fin, both surfaces, bridged across the leading edge's transonic band, times
+    the section's second-order factor (rocket_aero.supersonic)."""
+    slope = fin_supersonic_slope(m, fins.span, fins.root_chord, fins.tip_chord, fins.sweep_length,
+                                 shape.le_slope)
+    if shape.rise > 0.0:
+        slope *= section_lift_factor(m, math.atan2(fins.sweep_length, fins.span), shape.rise)
     return (fins.area / a_ref) * slope
 
 
-def fin_cna_single(m, fins: FinPlanform, a_ref, rise=0.0):
+def fin_cna_single(m, fins: FinPlanform, a_ref, shape=FLAT):
     """Normal-force slope of one fin [1/rad on A_ref] across Mach: Diederich up to Mach 1, linear theory
     bounded by slender-wing theory above (rocket_aero.supersonic.fin_supersonic_slope), with the section's
-    second-order effect (``rise``: the thickness the section gains from leading to trailing edge over the
-    chord, section_rise); both give slender-wing theory, pi s^2 / A_ref per fin, at Mach 1."""
+    effects (``shape``: section_shape); both give slender-wing theory, pi s^2 / A_ref per fin, at Mach 1."""
     if m <= 1.0:
         return _fin_cna_sub(m, fins, a_ref)
-    return _fin_cna_sup(m, fins, a_ref, rise)
-
-
-def section_rise(section: str, thickness: float, mac: float) -> float:
-    """The thickness a section gains from its leading to its trailing edge, over the chord (the mean
-    aerodynamic chord): a wedge's full thickness; none for closed sections and the flat plate."""
-    return thickness / mac if section == "wedge" else 0.0
+    return _fin_cna_sup(m, fins, a_ref, shape)
 
 
 def fin_cp_fraction(m, fins: FinPlanform):
@@ -240,7 +254,7 @@ class Generator:
         self.mass_model = mass_model
         fc = v.fins               # the cross-section (fin_section_cd's arguments)
         self.section = (fc.section, fc.leading_edge, fc.trailing_edge, fc.chamfer_chord_fraction)
-        self.rise = section_rise(fc.section, self.fins.thickness, self.fins.mac)
+        self.shape = section_shape(fc.section, self.fins.thickness, self.fins.mac, fc.chamfer_chord_fraction)
         self.cant = math.radians(v.fins.cant_deg)
         self._dist_cache = {}          # Mach -> linear-theory body distribution
 
@@ -255,7 +269,7 @@ class Generator:
         f = self.fins
         n = f.count
         mult = (n / 2.0 if n >= 3 else 1.0) * {5: 0.948, 6: 0.913, 7: 0.854, 8: 0.810}.get(n, 1.0)
-        cna_w = mult * fin_cna_single(m, f, self.a_ref, self.rise)   # the fins alone (panels joined)
+        cna_w = mult * fin_cna_single(m, f, self.a_ref, self.shape)  # the fins alone (panels joined)
         x_f = f.root_le_x + f.mac_le_x + fin_cp_fraction(m, f) * f.mac
         tau = f.body_radius / (f.body_radius + f.span)
         share, shift = supersonic_carryover(m, f.body_radius, f.root_chord, self.afterbody)
@@ -419,7 +433,7 @@ class Generator:
         if m < 0.9:
             cna0 = 2 * math.pi / math.sqrt(1 - m * m)
         elif m > 1.5:
-            cna0 = 4.0 / math.sqrt(m * m - 1) * section_lift_factor(m, 0.0, self.rise)   # strips: 2-D
+            cna0 = 4.0 / math.sqrt(m * m - 1) * section_lift_factor(m, 0.0, self.shape.rise)   # strips: 2-D
         else:
             lo, hi = 2 * math.pi / math.sqrt(1 - 0.81), 4.0 / math.sqrt(1.25)
             cna0 = lo + (hi - lo) * (m - 0.9) / 0.6
@@ -431,7 +445,7 @@ class Generator:
         """Roll moment coefficient per rad of fin cant: Barrowman's, with his interference 1 + r/(s + r) (the
         slender-body factors above are those of lift at incidence, not of a fin's own deflection)."""
         f = self.fins
-        cna1 = fin_cna_single(m, f, self.a_ref, self.rise)
+        cna1 = fin_cna_single(m, f, self.a_ref, self.shape)
         kt = 1.0 + f.body_radius / (f.span + f.body_radius)
         return f.count * (f.mac_span_y + f.body_radius) * kt * cna1 * self.cant / self.d
 

@@ -47,12 +47,26 @@ section 4.1.3.2 charts (C_L,alpha / A against beta A); a fin of vanishing aspect
 slender-wing theory at every Mach number, one of very high aspect ratio tends to 4/beta. Validity: thin
 flat fins at small incidence, linear theory; not the shock-detached transonic flow itself (Mach 1 to
 about 1.2 for thick or unswept fins), where the data scatter round the cubic.
+
+Sharp leading edges (leading_edge_band): linear theory's supersonic edge presumes an attached shock. The
+section's leading-edge face, taken in the plane normal to the edge (simple sweep theory), detaches its
+shock below the oblique-shock relation's largest deflection (theta_max: NACA Report 1135) at the normal
+Mach number; mirrored in the transonic similarity parameter (1 - M_n^2 = M_n,hi^2 - 1) that gives a band
+of normal Mach numbers round the sonic leading edge where the flow about the edge is transonic and
+linear theory's kink at m = 1 does not happen. Across the band the slope is a cubic in M between linear
+theory's values and slopes at its edges; where the band reaches down to Mach 1 (little sweep) the window
+from slender-wing theory is extended to its upper edge instead. A flat plate's faces have no slope: no
+band. Examples: the Arcas fins (double wedge, t/c 0.054, 30 deg) Mach 0.89 (so from 1) to 1.37; the Ad
+Astra II's planform as a double wedge 1.84 to 2.41 round its sonic edge at 2.145 (about 3 % below linear theory
+there); the Basic Finner's wedge fins to 1.13. No constant is fitted: the band comes from the section's
+geometry and the shock relation alone.
 """
 from __future__ import annotations
 
 import math
 
 import numpy as np
+from scipy.optimize import brentq
 from scipy.special import ellipe
 
 from .structure import hermite
@@ -140,12 +154,62 @@ def _linear_fin_slope(beta: float, span: float, root_chord: float, tip_chord: fl
     return delta * (ratio0 + (1.0 - ratio0) * m) * (1.0 - m * m * loss)
 
 
+def theta_max(mach: float, gamma: float = 1.4) -> float:
+    """The largest flow deflection [rad] an attached oblique shock turns at Mach `mach`: the theta-beta-M
+    relation at the shock angle of maximum deflection, sin^2 b = ((gamma + 1) M^2 - 4 + sqrt((gamma + 1)
+    ((gamma + 1) M^4 + 8 (gamma - 1) M^2 + 16))) / (4 gamma M^2) (NACA Report 1135)."""
+    m2 = mach * mach
+    s2 = ((gamma + 1.0) * m2 - 4.0
+          + math.sqrt((gamma + 1.0) * ((gamma + 1.0) * m2 * m2 + 8.0 * (gamma - 1.0) * m2 + 16.0))) / (4.0 * gamma * m2)
+    b = math.asin(math.sqrt(min(s2, 1.0)))
+    return math.atan(2.0 / math.tan(b) * (m2 * s2 - 1.0) / (m2 * (gamma + math.cos(2.0 * b)) + 2.0))
+
+
+def detachment_mach(delta: float, gamma: float = 1.4) -> float:
+    """The Mach number below which a wedge of half-angle delta [rad] carries a detached bow wave."""
+    if delta <= 0.0:
+        return 1.0
+    hi = 2.0
+    while theta_max(hi, gamma) < delta:
+        hi *= 2.0
+    return float(brentq(lambda m: theta_max(m, gamma) - delta, 1.0 + 1e-12, hi, xtol=1e-12))
+
+
+def leading_edge_band(le_slope: float, sweep_le: float) -> tuple:
+    """(M_lo, M_hi): the free-stream Mach numbers between which the flow normal to a sharp leading edge is
+    transonic. Above M_hi the leading-edge face (slope ``le_slope``, streamwise; in the normal plane the
+    half-angle atan(le_slope / cos Lambda), the Mach number M cos Lambda) carries an attached oblique shock
+    (detachment_mach); M_lo mirrors it in the transonic similarity parameter (1 - M_n^2 = M_n,hi^2 - 1 at the
+    same thickness). (1, 1) for faces parallel to the flow (a flat plate's blunt nose makes a local bow wave)."""
+    if le_slope <= 0.0:
+        return 1.0, 1.0
+    cos = math.cos(sweep_le)
+    mn_hi = detachment_mach(math.atan(le_slope / cos))
+    mn_lo = math.sqrt(max(2.0 - mn_hi * mn_hi, 0.0))
+    return mn_lo / cos, mn_hi / cos
+
+
 def fin_supersonic_slope(mach: float, span: float, root_chord: float, tip_chord: float,
-                         sweep_length: float) -> float:
+                         sweep_length: float, le_slope: float = 0.0) -> float:
     """C_L,alpha [1/rad] of the fins joined into one wing, on its area, Mach > 1: linear theory with tip
-    losses from beta_v = c_t / (2 s) on, a cubic in beta from slender-wing theory at Mach 1 below it."""
+    losses from beta_v = c_t / (2 s) on, a cubic in beta from slender-wing theory at Mach 1 below it; across
+    the leading edge's transonic band (leading_edge_band; ``le_slope`` the section's leading-edge face slope,
+    0 for a flat plate) a cubic in M between linear theory's values and slopes at its edges, or, where the
+    band reaches down to Mach 1, the window to slender-wing theory extended to its upper edge."""
     beta = math.sqrt(mach * mach - 1.0)
     beta_v = tip_chord / (2.0 * span)
+    m_lo, m_hi = leading_edge_band(le_slope, math.atan2(sweep_length, span))
+    if m_hi > 1.0:
+        if m_lo <= math.sqrt(1.0 + beta_v * beta_v):            # the band joins the window at Mach 1
+            beta_v = max(beta_v, math.sqrt(m_hi * m_hi - 1.0))
+        elif m_lo < mach < m_hi:
+            def lin(m):
+                return _linear_fin_slope(math.sqrt(m * m - 1.0), span, root_chord, tip_chord, sweep_length)
+            e = 1e-6
+            y0, y1 = lin(m_lo), lin(m_hi)
+            d0, d1 = (lin(m_lo + e) - y0) / e, (y1 - lin(m_hi - e)) / e
+            n, _ = hermite((mach - m_lo) / (m_hi - m_lo), m_hi - m_lo)
+            return float(n @ (y0, d0, y1, d1))
     if beta >= beta_v:
         return _linear_fin_slope(beta, span, root_chord, tip_chord, sweep_length)
     area = 0.5 * (root_chord + tip_chord) * span

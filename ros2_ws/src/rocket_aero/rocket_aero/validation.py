@@ -163,7 +163,7 @@ KNOWN_MISSES = [
     ("arcas_short", 0.0, 0.95, "cp", "A"), ("arcas_long", 0.0, 0.95, "cp", "A"),
     ("arcas_long", 0.95, 1.25, "cp", "F"),
     ("arcas_short", 0.95, 1.05, "cp", "B"),
-    ("arcas_short", 1.1, 1.6, "cn_alpha", "C"), ("arcas_long", 1.1, 1.6, "cn_alpha", "C"),
+    ("arcas_short", 1.4, 1.6, "cn_alpha", "C"), ("arcas_long", 1.1, 1.3, "cn_alpha", "C"),
     ("arcas_short", 1.4, 1.9, "cp", "C"), ("arcas_long", 1.7, 2.4, "cp", "C"),
     ("basic_finner", 1.5, 3.5, "ca", "E"),
 ]
@@ -177,7 +177,9 @@ NOTES = {
     "F": "transonic, long model: the measured CP moves 1.1 calibres forward at Mach 1.0 and 2.5 aft again by "
          "1.2 (shocks on the long body); the model moves it smoothly and sits aft throughout, as in (A)",
     "C": "low supersonic, swept fins: linear theory with tip losses (the leading edge supersonic from Mach 1.16) "
-         "overshoots the measured slope, which stays nearly flat from Mach 1.0 to 1.5",
+         "overshoots the measured slope, which stays nearly flat from Mach 1.0 to 1.5; the leading edge's "
+         "transonic band (to Mach 1.37 for these fins) brings Mach 1.2 from +44 / +52 % to +23 / +31 %, and at "
+         "1.5, past the band, linear theory is 18 % high",
     "E": "zero-yaw axial force 23 to 26 % low from Mach 1.8 to 3.2 (15 to 18 % elsewhere). Not the base alone: "
          "what the data leave for the body's base and the fins' blunt trailing edges after the twin's friction, "
          "nose and wave drag is a base pressure coefficient of -0.24 at Mach 1.8, -0.14 at 3.15 and -0.09 at "

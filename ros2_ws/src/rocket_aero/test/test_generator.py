@@ -241,11 +241,12 @@ def test_a_wedge_sections_lift_factor_follows_the_exact_oblique_shocks(mach, tc)
     assert factor == pytest.approx(exact, rel=0.015)
 
 
-def test_only_an_open_section_changes_the_fins_slope(mission):
-    """Busemann's second-order lift depends on the thickness a section gains from leading to trailing edge:
-    nothing for the closed sections and the flat plate at any Mach number, the wedge's factor above Mach 1
-    (times the whole fin term and its carry-over), nothing subsonic; continuous at the sonic leading edge."""
-    from rocket_aero.supersonic import section_lift_factor
+def test_the_sections_move_the_fins_slope_only_where_the_theory_says(mission):
+    """Subsonic and past every leading edge's transonic band (Mach 3 here) the closed sections and the flat
+    plate share linear theory and the wedge has its second-order factor (times the fin term and its
+    carry-over); inside a sharp leading edge's band the slope is bridged: continuous at its edges and below
+    linear theory's kink at the sonic leading edge. A flat plate has no band (the Ad Astra II unchanged)."""
+    from rocket_aero.supersonic import fin_supersonic_slope, leading_edge_band, section_lift_factor
     from rocket_core.config_tools import with_fields
     cfg, mm = mission
     fins = cfg.vehicle.fins.model_dump(exclude_unset=True)
@@ -254,7 +255,7 @@ def test_only_an_open_section_changes_the_fins_slope(mission):
     def fin_terms(m, **section):
         g = Generator.from_config(with_fields(cfg, "vehicle", fins={**fins, **section}), mm)
         return sum(c for name, c, _ in g.components(m) if name in ("fins", "carryover")), g
-    for m in (0.6, 1.05, 1.6, 2.6):
+    for m in (0.6, 3.0):
         flat = fin_terms(m, section="flat_plate")[0]
         assert fin_terms(m, section="double_wedge")[0] == pytest.approx(flat, rel=1e-12)
         assert fin_terms(m, section="airfoil")[0] == pytest.approx(flat, rel=1e-12)
@@ -263,12 +264,40 @@ def test_only_an_open_section_changes_the_fins_slope(mission):
         sweep_le = math.atan2(g.fins.sweep_length, g.fins.span)
         expect = section_lift_factor(m, sweep_le, g.fins.thickness / g.fins.mac) if m > 1 else 1.0
         assert wedge == pytest.approx(flat * expect, rel=1e-12)
-    assert fin_terms(2.6, section="wedge")[0] > 1.005 * fin_terms(2.6, section="flat_plate")[0]
-    # the Ad Astra II's 62 deg leading edge is sonic at Mach 2.145: the factor leaves 1 there continuously
-    sweep_le = math.atan2(0.370, 0.195)
-    m_sonic = 1.0 / math.cos(sweep_le)
-    assert section_lift_factor(m_sonic * 0.999, sweep_le, 0.02) == 1.0
-    assert section_lift_factor(m_sonic * 1.0001, sweep_le, 0.02) == pytest.approx(1.0, abs=1e-3)
+        assert expect == 1.0 or wedge > 1.005 * flat
+    # the Ad Astra II's planform as a double wedge: its 62 deg leading edge is sonic at Mach 2.145
+    span, root, tip, sweep = 0.195, 0.445, 0.075, 0.370
+    tc = 0.0051 / g.fins.mac
+    lo, hi = leading_edge_band(tc, math.atan2(sweep, span))
+    assert 1.0 < lo < 2.145 < hi
+    assert leading_edge_band(0.0, 1.0) == (1.0, 1.0)                  # flat plate: no band
+    for edge in (lo, hi):
+        inside = fin_supersonic_slope(edge + (1e-7 if edge == lo else -1e-7), span, root, tip, sweep, tc)
+        assert inside == pytest.approx(fin_supersonic_slope(edge, span, root, tip, sweep), rel=1e-5)
+    m_sonic = 1.0 / math.cos(math.atan2(sweep, span))
+    assert fin_supersonic_slope(m_sonic, span, root, tip, sweep, tc) < fin_supersonic_slope(m_sonic, span, root, tip,
+                                                                                            sweep)
+    # the sonic leading edge: the wedge's second-order factor leaves 1 continuously
+    assert section_lift_factor(m_sonic * 0.999, math.atan2(sweep, span), 0.02) == 1.0
+    assert section_lift_factor(m_sonic * 1.0001, math.atan2(sweep, span), 0.02) == pytest.approx(1.0, abs=1e-3)
+
+
+def test_a_wedges_shock_detaches_where_the_theta_beta_mach_relation_peaks():
+    """detachment_mach: the Mach number at which the oblique shock's largest deflection equals the wedge angle;
+    against the theta-beta-M relation maximised by brute force here and the textbook chart's values (a 10 deg
+    wedge detaches below Mach 1.42, a 20 deg one below 1.84; Anderson, Modern Compressible Flow, fig. 4.9)."""
+    import numpy as np
+    from rocket_aero.supersonic import detachment_mach
+
+    def theta_max_brute(mach, gamma=1.4):
+        b = np.linspace(math.asin(1.0 / mach), 0.5 * math.pi, 200_001)
+        t = np.arctan(2.0 / np.tan(b) * ((mach * np.sin(b)) ** 2 - 1.0) / (mach * mach * (gamma + np.cos(2 * b)) + 2))
+        return float(t.max())
+    for deg, chart in ((10.0, 1.42), (20.0, 1.84)):
+        m = detachment_mach(math.radians(deg))
+        assert m == pytest.approx(chart, abs=0.005)
+        assert math.degrees(theta_max_brute(m)) == pytest.approx(deg, abs=1e-4)
+    assert detachment_mach(0.0) == 1.0
 
 
 # ---------------------------------------------------------------------------- fin-body interference
