@@ -172,6 +172,9 @@ def detachment_mach(delta: float, gamma: float = 1.4) -> float:
     hi = 2.0
     while theta_max(hi, gamma) < delta:
         hi *= 2.0
+        if hi > 1e4:
+            raise ValueError(f"a wedge of half-angle {math.degrees(delta):.1f} deg is blunter than any attached "
+                             f"oblique shock turns (at most {math.degrees(theta_max(1e4, gamma)):.1f} deg)")
     return float(brentq(lambda m: theta_max(m, gamma) - delta, 1.0 + 1e-12, hi, xtol=1e-12))
 
 

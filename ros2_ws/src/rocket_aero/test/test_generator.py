@@ -298,6 +298,8 @@ def test_a_wedges_shock_detaches_where_the_theta_beta_mach_relation_peaks():
         assert m == pytest.approx(chart, abs=0.005)
         assert math.degrees(theta_max_brute(m)) == pytest.approx(deg, abs=1e-4)
     assert detachment_mach(0.0) == 1.0
+    with pytest.raises(ValueError, match="blunter than any attached"):
+        detachment_mach(math.radians(50.0))
 
 
 # ---------------------------------------------------------------------------- fin-body interference
