@@ -108,7 +108,7 @@ def _fin_cna_sup(m, fins: FinPlanform, a_ref, shape=FLAT):
     slope = fin_supersonic_slope(m, fins.span, fins.root_chord, fins.tip_chord, fins.sweep_length,
                                  shape.le_slope)
     if shape.rise > 0.0:
-        slope *= section_lift_factor(m, math.atan2(fins.sweep_length, fins.span), shape.rise)
+        slope *= section_lift_factor(m, fins.le_sweep, shape.rise)
     return (fins.area / a_ref) * slope
 
 
@@ -404,10 +404,9 @@ class Generator:
             gb = o.boattail_length / dd
             fac = 1.0 if gb < 1 else ((3 - gb) / 2 if gb < 3 else 0.0)
             cd_bt = fac * base_cd(m) * (math.pi * (o.radius ** 2 - o.aft_radius ** 2)) / a_ref
-        sweep_le = math.atan2(f.sweep_length, f.span)
         a_fin_front = f.count * f.thickness * f.span
         le, te, k = fin_section_cd(m, *self.section)
-        cd_fin_le = le * math.cos(sweep_le) ** 2 * a_fin_front / a_ref
+        cd_fin_le = le * math.cos(f.le_sweep) ** 2 * a_fin_front / a_ref
         cd_fin_te = te * a_fin_front / a_ref
         cd_wave = fin_wave_cd(m, k, f.thickness / f.mac) * f.count * f.area / a_ref
         rb = self.vehicle.rail_buttons

@@ -261,8 +261,7 @@ def test_the_sections_move_the_fins_slope_only_where_the_theory_says(mission):
         assert fin_terms(m, section="airfoil")[0] == pytest.approx(flat, rel=1e-12)
         assert fin_terms(m, section="hexagonal", chamfer_chord_fraction=0.2)[0] == pytest.approx(flat, rel=1e-12)
         wedge, g = fin_terms(m, section="wedge")
-        sweep_le = math.atan2(g.fins.sweep_length, g.fins.span)
-        expect = section_lift_factor(m, sweep_le, g.fins.thickness / g.fins.mac) if m > 1 else 1.0
+        expect = section_lift_factor(m, g.fins.le_sweep, g.fins.thickness / g.fins.mac) if m > 1 else 1.0
         assert wedge == pytest.approx(flat * expect, rel=1e-12)
         assert expect == 1.0 or wedge > 1.005 * flat
     # the Ad Astra II's planform as a double wedge: its 62 deg leading edge is sonic at Mach 2.145

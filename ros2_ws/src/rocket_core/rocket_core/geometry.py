@@ -106,6 +106,11 @@ class FinPlanform:
         return self.span / 3.0 * (cr + 2 * ct) / (cr + ct)
 
     @property
+    def le_sweep(self) -> float:
+        """Sweep angle of the leading edge [rad]."""
+        return math.atan2(self.sweep_length, self.span)
+
+    @property
     def midchord_sweep(self) -> float:
         """Sweep angle of the mid-chord line [rad]."""
         return math.atan2(self.sweep_length + 0.5 * self.tip_chord - 0.5 * self.root_chord, self.span)
