@@ -8,7 +8,8 @@ from rocket_core.loadmodel import AeroCoefficients, aero_loads, air_velocity_bod
 from rocket_core.types import AeroOutput
 
 from .database import TABLE_IDS, CoefficientLookup, table_incidence, table_mach
-from .generator import Generator, skin_friction
+from .drag import skin_friction
+from .generator import Generator
 
 CA_OFF, CA_ON, CN, CY, CM, CN_YAW = (TABLE_IDS[k] for k in ("ca_off", "ca_on", "cn", "cy", "cm", "cn_yaw"))
 CMQ, CNR, CLP, CL_CANT, CA_FRICTION, CF_REF = (TABLE_IDS[k] for k in ("cmq", "cnr", "clp", "cl_cant", "ca_friction",

@@ -25,7 +25,8 @@ import yaml
 from rocket_core.config import AeroCfg
 from rocket_core.config_vehicle import BodyCfg, BoattailCfg, FinsCfg, NoseCfg, RailButtonsCfg
 
-from .generator import FIN_TERMS, Generator, base_cd
+from .drag import base_cd
+from .generator import FIN_TERMS, Generator
 
 IN = 0.0254
 # machined and polished metal models (ASSUMED: the reports give no roughness)

@@ -159,7 +159,7 @@ def test_each_cross_section_has_ackerets_wave_drag(section, chamfer):
     wedge's textbook 4 (t/c)^2 / beta (t/c = 0.1 at Mach 2: 0.0231) among them; the flat plate's faces none
     (its blunt edges have their pressure drag instead)."""
     import numpy as np
-    from rocket_aero.generator import fin_section_cd, fin_wave_cd
+    from rocket_aero.drag import fin_section_cd, fin_wave_cd
     tau, m = 0.1, 2.0
     x = np.linspace(0.0, 1.0, 400_001)
     slope = np.gradient(tau * _half_thickness(section, x, chamfer), x)
@@ -182,7 +182,7 @@ def test_the_cross_sections_drag_in_the_vehicle(mission):
     at every Mach number; subsonic, the sharp sections differ only by the wedge's blunt base, base drag on
     thickness x span of each fin; at Mach 2 the double wedge's wave drag is 4 times the wedge's, 3/4 of the
     biconvex's."""
-    from rocket_aero.generator import base_cd
+    from rocket_aero.drag import base_cd
     from rocket_core.config_tools import with_fields
     cfg, mm = mission
     fins = cfg.vehicle.fins.model_dump(exclude_unset=True)
@@ -416,7 +416,7 @@ def _taylor_maccoll_cp(mach, half_angle, gamma=1.4):
 def test_conical_nose_wave_drag_follows_exact_conical_flow(mach):
     """Hoerner's cone drag (the generator's for a conical nose) against the Taylor-Maccoll solution for 10 deg
     (0.1045 at Mach 2, NACA Report 1135's charts read 0.10): within 15 %."""
-    from rocket_aero.generator import cone_pressure_cd
+    from rocket_aero.drag import cone_pressure_cd
     exact = _taylor_maccoll_cp(mach, math.radians(10.0))
     assert cone_pressure_cd(mach, math.radians(10.0)) == pytest.approx(exact, rel=0.15)
     assert 0.07 < exact < 0.13
