@@ -305,7 +305,8 @@ class Generator:
         elif m > 1.5:
             cna0 = 4.0 / math.sqrt(m * m - 1) * section_lift_factor(m, 0.0, self.shape.rise)   # strips: 2-D
         else:
-            lo, hi = 2 * math.pi / math.sqrt(1 - 0.81), 4.0 / math.sqrt(1.25)
+            lo = 2 * math.pi / math.sqrt(1 - 0.81)
+            hi = 4.0 / math.sqrt(1.25) * section_lift_factor(1.5, 0.0, self.shape.rise)    # the branch above, at 1.5
             cna0 = lo + (hi - lo) * (m - 0.9) / 0.6
         s = float(np.sum(c * y * y * dy))
         clp = -2.0 * f.count * cna0 * s / (self.a_ref * self.d ** 2)

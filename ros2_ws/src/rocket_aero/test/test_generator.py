@@ -420,3 +420,26 @@ def test_conical_nose_wave_drag_follows_exact_conical_flow(mach):
     exact = _taylor_maccoll_cp(mach, math.radians(10.0))
     assert cone_pressure_cd(mach, math.radians(10.0)) == pytest.approx(exact, rel=0.15)
     assert 0.07 < exact < 0.13
+
+
+def test_roll_damping_is_continuous_across_its_mach_branches(mission):
+    """C_lp's strips: 2 pi / beta below Mach 0.9, 4 / beta (times a wedge's second-order factor) above 1.5,
+    linear between. No step at either joint for any section, and above 1.5 a wedge damps more than the flat
+    plate by exactly its section factor (a blunt base adds lift per strip)."""
+    from rocket_aero.supersonic import section_lift_factor
+    from rocket_core.config_tools import with_fields
+    cfg, mm = mission
+    fins = cfg.vehicle.fins.model_dump(exclude_unset=True)
+    fins.pop("leading_edge")
+    for section in ("flat_plate", "wedge", "double_wedge"):
+        g = Generator.from_config(with_fields(cfg, "vehicle", fins={**fins, "section": section}), mm)
+        for joint in (0.9, 1.5):
+            below, above = g.damping(joint - 1e-6, 0.0)[1], g.damping(joint + 1e-6, 0.0)[1]
+            assert below < 0.0
+            assert above == pytest.approx(below, rel=1e-4), (section, joint)
+        if section == "wedge":
+            flat = Generator.from_config(with_fields(cfg, "vehicle", fins={**fins, "section": "flat_plate"}), mm)
+            rise = g.shape.rise
+            assert g.damping(2.0, 0.0)[1] == pytest.approx(flat.damping(2.0, 0.0)[1]
+                                                           * section_lift_factor(2.0, 0.0, rise), rel=1e-12)
+            assert section_lift_factor(2.0, 0.0, rise) > 1.005
