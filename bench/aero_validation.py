@@ -65,8 +65,8 @@ def increments_markdown(rows) -> str:
 
 def base_markdown(rows) -> str:
     lines = ["", "Diagnostic, not in the bars: the base pressure coefficient the Basic Finner's measured C_X leaves for its",
-             "blunt bases (the body's base and the fins' trailing edges, 1.41 of A_ref) once the twin's friction, nose and",
-             "wave drag are taken off, beside the vacuum limit -2 / (gamma M^2) and the twin's own (Fleeman).", "",
+             "blunt bases (the body's base and the fins' trailing edges, 1.41 of A_ref) once the twin's friction, nose,",
+             "wave and leading-edge drag are taken off, beside the vacuum limit -2 / (gamma M^2) and the twin's own (Fleeman).", "",
              "| Mach | implied C_p,base | vacuum limit | twin |", "| --- | --- | --- | --- |"]
     lines += [f"| {m:.2f} | {cp:.3f} | {vac:.3f} | {twin:.3f} |" for m, cp, vac, twin in rows]
     return "\n".join(lines) + "\n"
@@ -74,21 +74,28 @@ def base_markdown(rows) -> str:
 
 def figure(table, path):
     configs = list(dict.fromkeys(r["config"] for r in table))
-    fig, axs = plt.subplots(2, len(configs), figsize=(4.2 * len(configs), 6.4), sharex="col")
+    quantities = (("cn_alpha", "C_N,alpha [1/rad]", "cn_alpha_data", "cn_alpha_twin"),
+                  ("cp", "CP [calibres from the nose]", "cp_data_cal", "cp_twin_cal"),
+                  ("ca", "zero-incidence C_A", "ca_data", "ca_twin"))
+    fig, axs = plt.subplots(3, len(configs), figsize=(4.2 * len(configs), 9.0), sharex="col")
     for j, c in enumerate(configs):
         rs = [r for r in table if r["config"] == c]
-        m = [r["mach"] for r in rs]
-        for i, (q, unit) in enumerate((("cn_alpha", "C_N,alpha [1/rad]"), ("cp", "CP [calibres from the nose]"))):
+        for i, (q, unit, key_d, key_t) in enumerate(quantities):
             ax = axs[i, j]
-            key_d, key_t = (q + "_data", q + "_twin") if q == "cn_alpha" else ("cp_data_cal", "cp_twin_cal")
-            ax.plot(m, [r[key_d] for r in rs], "ko", label="measured")
-            ax.plot(m, [r[key_t] for r in rs], "C0s-", label="twin (generator)")
+            have = [r for r in rs if r.get(key_d) is not None]
+            if not have:            # the wind-tunnel reports give no axial force
+                ax.text(0.5, 0.5, "C_A not measured", ha="center", va="center", transform=ax.transAxes)
+                ax.set_yticks([])
+            else:
+                m = [r["mach"] for r in have]
+                ax.plot(m, [r[key_d] for r in have], "ko", label="measured")
+                ax.plot(m, [r[key_t] for r in have], "C0s-", label="twin (generator)")
+                ax.set_ylabel(unit)
             ax.axvspan(*v.TRANSONIC, color="0.92")
-            ax.set_ylabel(unit)
             ax.grid(alpha=0.3)
             if i == 0:
                 ax.set_title(c)
-            else:
+            if i == len(quantities) - 1:
                 ax.set_xlabel("Mach")
     axs[0, 0].legend(fontsize=8)
     fig.tight_layout()

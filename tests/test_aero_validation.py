@@ -87,15 +87,22 @@ def test_the_body_alone_follows_the_fins_off_measurements_from_mach_1_8():
     assert max(abs(twin - data) for _, _, data, twin, _, _ in far) < 0.25
 
 
-def test_the_basic_finners_missing_axial_force_is_not_its_base_alone():
-    """Reason (E) checked: a base cannot fall below vacuum (C_p >= -2 / (gamma M^2)), yet what the range's C_X
-    leaves for the blunt bases after the twin's friction, nose and wave drag is past that limit from Mach 3.7 and
-    within 5 % of it at 3.15: the deficit is in the other terms (or the fins' thickness), not the base pressure."""
-    budget = v.base_budget(v.load(DATA, "basic_finner.yaml"))
+def test_the_basic_finners_axial_force_leaves_its_bases_a_possible_pressure():
+    """What the range's zero-yaw C_X leaves for the blunt bases (the body's base and the fins' trailing edges)
+    after the twin's friction, nose, wave and leading-edge drag is a base pressure between vacuum and the free
+    stream at every Mach number (a base cannot fall below vacuum: C_p >= -2 / (gamma M^2)). Without the fins'
+    blunted leading edges (radius 0.004 calibre, DREV-TM-9703 Table I; modelled sharp until 2026-12-23) it is
+    past vacuum from Mach 3.7: that term, not the base, was the axial force's missing part."""
+    data = v.load(DATA, "basic_finner.yaml")
+    budget = v.base_budget(data)
+    gen = v._generator(v.basic_finner(data))
+    o, f = gen.out, gen.fins
+    base_area = (math.pi * o.aft_radius ** 2 + f.count * f.thickness * f.span) / gen.a_ref
     assert len(budget) == 8
     for m, implied, vacuum, twin in budget:
-        assert twin > implied                      # Fleeman's base is weaker than the data leave everywhere
+        assert vacuum < implied < 0.0, m
+        le = gen.drag_terms(m, False)["fin_le"]
+        assert le > 0.0
+        without_le = implied - le / base_area
         if m > 3.5:
-            assert implied < vacuum
-        elif m > 3.0:
-            assert implied < 0.95 * vacuum
+            assert without_le < vacuum, m

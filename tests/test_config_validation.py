@@ -121,6 +121,9 @@ def test_bad_structure_section_is_refused(default_config_path, structure, expect
     ({"section": "hexagonal", "chamfer_chord_fraction": 0.7}, "chamfer_chord_fraction = 0.7"),
     ({"section": "wedge", "chamfer_chord_fraction": 0.2}, "chamfer_chord_fraction applies to section hexagonal"),
     ({"section": "airfoil", "trailing_edge": "square"}, "trailing_edge applies to section flat_plate only"),
+    ({"leading_edge_radius_m": 0.001}, "leading_edge_radius_m applies to the sharp sections (airfoil, wedge"),
+    ({"section": "wedge", "leading_edge_radius_m": 0.01}, "leading_edge_radius_m = 0.01 m is more than half the "
+                                                          "fin's thickness_m"),
 ])
 def test_a_fin_section_the_generator_cannot_represent_is_refused_naming_what_is_supported(default_config_path, fins,
                                                                                           expect):

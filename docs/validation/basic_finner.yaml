@@ -26,7 +26,8 @@ geometry:
     sweep_calibres: 0.0
     thickness_calibres: 0.08                           # at the trailing edge
     trailing_edge_at_base: true
-    section: wedge                                     # sharp leading edge (radius 0.004 d), blunt trailing edge
+    section: wedge                                     # a sharp leading edge, blunt trailing edge
+    leading_edge_radius_calibres: 0.004                # the leading edge's radius (Table I)
 # mach, mean squared total yaw [deg^2], C_X0 (zero-yaw axial force), C_N,alpha [1/rad], C_m,alpha about the CG [1/rad]
 columns: [mach, dbsq_deg2, cx0, cn_alpha, cm_alpha]
 points:

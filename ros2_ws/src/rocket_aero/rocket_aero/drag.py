@@ -111,7 +111,8 @@ def fin_wave_k(section: str, chamfer: float | None = None) -> float:
     return WAVE_K[section]
 
 
-def fin_section_cd(m, section="flat_plate", leading_edge="rounded", trailing_edge=None, chamfer=None):
+def fin_section_cd(m, section="flat_plate", leading_edge="rounded", trailing_edge=None, chamfer=None,
+                   le_bluntness=0.0):
     """(leading edge, trailing edge) pressure drag on the fins' frontal area (thickness x span), and the wave
     drag factor K of c_d,wave = K (t/c)^2 / beta on their planform area, of a fin cross-section.
 
@@ -121,12 +122,17 @@ def fin_section_cd(m, section="flat_plate", leading_edge="rounded", trailing_edg
     4 (t/c)^2 / beta, the double wedge's, on top: 1.2 % of the Ad Astra II's apogee).
     airfoil, double_wedge, hexagonal: sharp closed edges (no edge pressure drag; the wave drag is the
     supersonic pressure drag of the whole section). wedge: a sharp leading edge and a blunt trailing edge of
-    the full thickness (its base drag, base_cd)."""
+    the full thickness (its base drag, base_cd).
+    le_bluntness: a sharp section's blunted leading edge, its diameter 2 r over the thickness: a rounded edge's
+    pressure drag (fin_le_cd) on its own frontal area 2 r x span (the flat plate's rounded edge is the case
+    2 r = t). The faces' wave drag is kept whole (the rounded tip replaces a sharp one over about r of the
+    chord)."""
     k = fin_wave_k(section, chamfer)
     if section == "flat_plate":
         te = trailing_edge or leading_edge
         return fin_le_cd(m, leading_edge), base_cd(m) * (0.5 if te == "rounded" else 1.0), k
-    return 0.0, (base_cd(m) if section == "wedge" else 0.0), k
+    le = fin_le_cd(m, "rounded") * le_bluntness if le_bluntness > 0.0 else 0.0
+    return le, (base_cd(m) if section == "wedge" else 0.0), k
 
 
 def fin_wave_cd(m, k, tau):

@@ -124,7 +124,8 @@ class Generator:
         self.a_ref = math.pi * self.d ** 2 / 4.0
         self.mass_model = mass_model
         fc = v.fins               # the cross-section (fin_section_cd's arguments)
-        self.section = (fc.section, fc.leading_edge, fc.trailing_edge, fc.chamfer_chord_fraction)
+        self.section = (fc.section, fc.leading_edge, fc.trailing_edge, fc.chamfer_chord_fraction,
+                        2.0 * (fc.leading_edge_radius_m or 0.0) / fc.thickness_m)
         self.shape = section_shape(fc.section, self.fins.thickness, self.fins.mac, fc.chamfer_chord_fraction)
         self.cant = math.radians(v.fins.cant_deg)
         self._dist_cache = {}          # Mach -> linear-theory body distribution

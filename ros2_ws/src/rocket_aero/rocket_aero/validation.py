@@ -61,9 +61,10 @@ def _generator(airframe: Airframe) -> Generator:
     return Generator(airframe, aero, None)
 
 
-def _fins(count, root, tip, span, sweep, thickness, root_le, section):
+def _fins(count, root, tip, span, sweep, thickness, root_le, section, le_radius=None):
     return FinsCfg(count=count, root_chord_m=root, tip_chord_m=tip, span_m=span, sweep_length_m=sweep,
-                   thickness_m=thickness, root_leading_edge_from_nose_m=root_le, section=section, material="model")
+                   thickness_m=thickness, root_leading_edge_from_nose_m=root_le, section=section,
+                   leading_edge_radius_m=le_radius, material="model")
 
 
 def basic_finner(data) -> Airframe:
@@ -79,7 +80,7 @@ def basic_finner(data) -> Airframe:
         boattail=BoattailCfg(length_m=0.0, aft_diameter_m=d, material="model"),
         fins=_fins(f["count"], f["root_chord_calibres"] * d, f["tip_chord_calibres"] * d, f["span_calibres"] * d,
                    f["sweep_calibres"] * d, f["thickness_calibres"] * d, total - f["root_chord_calibres"] * d,
-                   f["section"]),
+                   f["section"], f["leading_edge_radius_calibres"] * d),
         rail_buttons=RailButtonsCfg(count=0))
 
 
@@ -166,7 +167,6 @@ KNOWN_MISSES = [
     ("arcas_short", 0.95, 1.05, "cp", "B"),
     ("arcas_short", 1.4, 1.6, "cn_alpha", "C"), ("arcas_long", 1.1, 1.3, "cn_alpha", "C"),
     ("arcas_short", 1.4, 1.9, "cp", "C"), ("arcas_long", 1.7, 2.4, "cp", "C"),
-    ("basic_finner", 1.5, 3.5, "ca", "E"),
 ]
 NOTES = {
     "A": "subsonic fins too strong (and the CP aft): the slender-body carry-over K_B(W) = (1 + tau)^2 - K_W(B) "
@@ -181,12 +181,6 @@ NOTES = {
          "overshoots the measured slope, which stays nearly flat from Mach 1.0 to 1.5; the leading edge's "
          "transonic band (to Mach 1.37 for these fins) brings Mach 1.2 from +44 / +52 % to +23 / +31 %, and at "
          "1.5, past the band, linear theory is 18 % high",
-    "E": "zero-yaw axial force 23 to 26 % low from Mach 1.8 to 3.2 (15 to 18 % elsewhere). Not the base alone: "
-         "what the data leave for the body's base and the fins' blunt trailing edges after the twin's friction, "
-         "nose and wave drag is a base pressure coefficient of -0.24 at Mach 1.8, -0.14 at 3.15 and -0.09 at "
-         "4.3, at or past the vacuum limit 2 / (gamma M^2) (-0.14, -0.08) from Mach 3 up; the fins' 0.08 "
-         "calibre may be their half-thickness (the source's transcriber had not confirmed which), which would "
-         "double the trailing edges' base area and quadruple their wave drag; not resolved",
 }
 
 

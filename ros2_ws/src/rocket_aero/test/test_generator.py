@@ -443,3 +443,34 @@ def test_roll_damping_is_continuous_across_its_mach_branches(mission):
             assert g.damping(2.0, 0.0)[1] == pytest.approx(flat.damping(2.0, 0.0)[1]
                                                            * section_lift_factor(2.0, 0.0, rise), rel=1e-12)
             assert section_lift_factor(2.0, 0.0, rise) > 1.005
+
+
+def _pitot_cp(mach, gamma=1.4):
+    """Stagnation pressure coefficient behind a normal shock (Rayleigh's pitot formula)."""
+    g, m2 = gamma, mach * mach
+    p02_p = ((g + 1) ** 2 * m2 / (4 * g * m2 - 2 * (g - 1))) ** (g / (g - 1)) * (1 - g + 2 * g * m2) / (g + 1)
+    return (p02_p - 1.0) / (0.5 * g * m2)
+
+
+@pytest.mark.parametrize("mach", [2.0, 3.0, 4.3])
+def test_a_blunted_leading_edge_has_the_modified_newtonian_drag_of_its_cylinder(mission, mach):
+    """A sharp section's leading edge blunted to radius r adds the pressure drag of a circular cylinder of
+    diameter 2 r along the span: Lees' modified Newtonian theory over the front half, C_d = (2/3) C_p,max on the
+    diameter (C_p,max behind the normal shock), cos^2 of the sweep. The sharp section gets none; the radius
+    moves nothing else (lift, trailing edge, wave drag)."""
+    from rocket_core.config_tools import with_fields
+    cfg, mm = mission
+    fins = cfg.vehicle.fins.model_dump(exclude_unset=True)
+    fins.pop("leading_edge")
+    r = 0.4 * fins["thickness_m"]
+
+    def gen_of(**section):
+        return Generator.from_config(with_fields(cfg, "vehicle", fins={**fins, "section": "wedge", **section}), mm)
+    sharp, blunt = gen_of(), gen_of(leading_edge_radius_m=r)
+    ts, tb = sharp.drag_terms(mach, False), blunt.drag_terms(mach, False)
+    assert ts["fin_le"] == 0.0
+    f = blunt.fins
+    expect = 2.0 / 3.0 * _pitot_cp(mach) * math.cos(f.le_sweep) ** 2 * f.count * 2 * r * f.span / blunt.a_ref
+    assert tb["fin_le"] == pytest.approx(expect, rel=0.02)
+    assert {k: c for k, c in tb.items() if k != "fin_le"} == {k: c for k, c in ts.items() if k != "fin_le"}
+    assert blunt.normal(mach, 0.05) == sharp.normal(mach, 0.05)

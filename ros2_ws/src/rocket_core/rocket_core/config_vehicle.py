@@ -55,6 +55,10 @@ class FinsCfg(_Strict):
     chamfer_chord_fraction: Optional[float] = Field(
         default=None, gt=0, le=0.5, description="hexagonal only: each chamfer's length (leading and trailing) over "
                                                 "the chord")
+    leading_edge_radius_m: Optional[float] = Field(
+        default=None, gt=0, le=0.1, description="airfoil, wedge, double_wedge, hexagonal: the radius of a blunted "
+                                                "leading edge (its pressure drag on its frontal area, twice the "
+                                                "radius by the span); default sharp")
     material: str
 
     @field_validator("leading_edge", mode="before")
@@ -72,6 +76,15 @@ class FinsCfg(_Strict):
                              "chord, 0 < f <= 0.5)")
         if self.section != "hexagonal" and self.chamfer_chord_fraction is not None:
             raise ValueError(f"chamfer_chord_fraction applies to section hexagonal, not {self.section}")
+        if self.leading_edge_radius_m is not None:
+            if self.section == "flat_plate":
+                raise ValueError("leading_edge_radius_m applies to the sharp sections (airfoil, wedge, double_wedge, "
+                                 "hexagonal); a flat_plate's leading edge is its full thickness: leading_edge rounded "
+                                 "or square")
+            if self.leading_edge_radius_m > 0.5 * self.thickness_m:
+                raise ValueError(f"leading_edge_radius_m = {self.leading_edge_radius_m} m is more than half the fin's "
+                                 f"thickness_m = {self.thickness_m} m: a leading edge at most as blunt as the fin is "
+                                 f"thick (0 < r <= t / 2)")
         # a flat plate's edge fields away from their defaults (the defaults themselves pass: a config written back
         # from a loaded one, as the Monte Carlo and the datasets do, holds every field)
         edges = [n for n, away in (("leading_edge", self.leading_edge != "rounded"),
