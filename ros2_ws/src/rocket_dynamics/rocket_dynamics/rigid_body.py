@@ -23,6 +23,8 @@ from dataclasses import dataclass
 from rocket_core.frames import quat_to_dcm
 from rocket_core.jit import kernel
 
+SMALLEST_NORMAL = 2.2250738585072014e-308     # sys.float_info.min
+
 
 @dataclass(frozen=True)
 class Rail:
@@ -140,9 +142,21 @@ def rk4_combine(y, k1, k2, k3, k4, h):
             y[4] + h6 * (k1[4] + k4[4]) + h3 * (k2[4] + k3[4]),
             y[5] + h6 * (k1[5] + k4[5]) + h3 * (k2[5] + k3[5]),
             q0 / n, q1 / n, q2 / n, q3 / n,
-            y[10] + h6 * (k1[10] + k4[10]) + h3 * (k2[10] + k3[10]),
-            y[11] + h6 * (k1[11] + k4[11]) + h3 * (k2[11] + k3[11]),
-            y[12] + h6 * (k1[12] + k4[12]) + h3 * (k2[12] + k3[12]))
+            flush_subnormal(y[10] + h6 * (k1[10] + k4[10]) + h3 * (k2[10] + k3[10])),
+            flush_subnormal(y[11] + h6 * (k1[11] + k4[11]) + h3 * (k2[11] + k3[11])),
+            flush_subnormal(y[12] + h6 * (k1[12] + k4[12]) + h3 * (k2[12] + k3[12])))
+
+
+@kernel
+def flush_subnormal(x):
+    """x, or a zero of its sign where |x| is below the smallest normal double (2.2e-308): a body rate that the
+    damping alone takes down decays geometrically into the subnormal range (the roll rate under the parachutes,
+    -2.5e-323 rad/s at 100 s), where every operation on it costs an Intel CPU a microcode assist (the compiled
+    flight ran twice as slow under the parachutes). Such a rate is zero to every physical purpose: beside a
+    normal number it vanishes in the rounding, so the flight is otherwise bit for bit the same (tested)."""
+    if x != 0.0 and abs(x) < SMALLEST_NORMAL:
+        return math.copysign(0.0, x)
+    return x
 
 
 @kernel

@@ -3,6 +3,7 @@ quaternion norm, Kepler orbit and RK4's convergence order."""
 import math
 
 import numpy as np
+from pytest import approx
 
 from rocket_core.earth import UniformGravity, Wgs84Earth
 from rocket_dynamics.mass import MassProperties
@@ -102,3 +103,46 @@ def test_coriolis_deflects_a_dropped_body_east():
     east = y[1]   # at lon 0 the ECEF y axis is east
     expected = earth.omega * g * t ** 3 / 3.0
     assert abs(east - expected) < 0.02 * expected
+
+
+def test_a_rate_damped_into_the_subnormal_range_becomes_a_signed_zero_and_nothing_else_moves():
+    """A body rate under pure damping (dp/dt = -lambda p) decays geometrically; RK4 would carry it into the
+    subnormal doubles (below 2.2e-308), where Intel CPUs take a microcode assist per operation. The RK4 update
+    sets such a rate to a zero of its sign, and leaves every normal number exactly as RK4 gives it. Why the
+    flight does not change: a subnormal beside a normal double of magnitude 2^-969 or more vanishes in the
+    rounding (IEEE 754: that double's ulp is far larger), so adding it or its zero gives the same bits."""
+    import sys
+    from rocket_dynamics.rigid_body import flush_subnormal, rk4_combine
+    tiny = sys.float_info.min
+    assert flush_subnormal(5e-324) == 0.0 and math.copysign(1.0, flush_subnormal(-5e-324)) == -1.0
+    assert flush_subnormal(tiny) == tiny and flush_subnormal(-tiny) == -tiny and flush_subnormal(1.5) == 1.5
+    assert math.copysign(1.0, flush_subnormal(-0.0)) == -1.0
+    lam, h = 50.0, 0.005
+    x = lam * h
+    growth = 1 - x + x ** 2 / 2 - x ** 3 / 6 + x ** 4 / 24      # RK4's factor per step on dp/dt = -lambda p
+    y = (0.0,) * 6 + (1.0, 0.0, 0.0, 0.0) + (-1.0, 0.0, 0.0)
+
+    def k(s):
+        return (0.0,) * 10 + (-lam * s[10], 0.0, 0.0)
+    flushed_at = None
+    for n in range(1, 4001):
+        k1 = k(y)
+        k2 = k(tuple(a + 0.5 * h * b for a, b in zip(y, k1)))
+        k3 = k(tuple(a + 0.5 * h * b for a, b in zip(y, k2)))
+        k4 = k(tuple(a + h * b for a, b in zip(y, k3)))
+        plain = y[10] + h / 6.0 * (k1[10] + k4[10]) + h / 3.0 * (k2[10] + k3[10])
+        y = rk4_combine(y, k1, k2, k3, k4, h)
+        p = y[10]
+        assert p == 0.0 or abs(p) >= tiny                          # never subnormal
+        if flushed_at is None and abs(plain) >= tiny:
+            assert p == plain                                      # a normal rate: RK4's own bits
+            assert p == approx(-growth ** n, rel=1e-9)
+        elif flushed_at is None:
+            assert p == 0.0 and math.copysign(1.0, p) == -1.0      # flushed, its sign kept
+            flushed_at = n
+        else:
+            assert p == 0.0                                        # and zero stays zero
+    assert flushed_at is not None and abs(-growth ** flushed_at) < tiny
+    for v in (1.0, -3.7e5, 2.0 ** -969, 6.4e-12):
+        for sub in (5e-324, -4.9e-320, 2.2e-308):
+            assert v + sub == v
