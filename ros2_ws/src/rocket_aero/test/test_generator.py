@@ -12,6 +12,16 @@ def gen(mission):
     return Generator.from_config(*mission)
 
 
+def with_fins(mission, **fields):
+    """The mission's generator with these fins' fields replaced (its flat plate's edge shape left out, so that
+    any section may be named)."""
+    from rocket_core.config_tools import with_fields
+    cfg, mm = mission
+    fins = cfg.vehicle.fins.model_dump(exclude_unset=True)
+    fins.pop("leading_edge")
+    return Generator.from_config(with_fields(cfg, "vehicle", fins={**fins, **fields}), mm)
+
+
 def test_nose_normal_force_slope_is_two_per_radian(gen):
     # slender-body theory: CN_alpha = 2 (A_base - A_tip) / A_ref = 2 for a nose of body diameter
     nose = [c for c in gen.components(0.5) if c[0] == "nose"][0]
@@ -247,13 +257,9 @@ def test_the_sections_move_the_fins_slope_only_where_the_theory_says(mission):
     carry-over); inside a sharp leading edge's band the slope is bridged: continuous at its edges and below
     linear theory's kink at the sonic leading edge. A flat plate has no band (the Ad Astra II unchanged)."""
     from rocket_aero.supersonic import fin_supersonic_slope, leading_edge_band, section_lift_factor
-    from rocket_core.config_tools import with_fields
-    cfg, mm = mission
-    fins = cfg.vehicle.fins.model_dump(exclude_unset=True)
-    fins.pop("leading_edge")
 
     def fin_terms(m, **section):
-        g = Generator.from_config(with_fields(cfg, "vehicle", fins={**fins, **section}), mm)
+        g = with_fins(mission, **section)
         return sum(c for name, c, _ in g.components(m) if name in ("fins", "carryover")), g
     for m in (0.6, 3.0):
         flat = fin_terms(m, section="flat_plate")[0]
@@ -427,22 +433,17 @@ def test_roll_damping_is_continuous_across_its_mach_branches(mission):
     linear between. No step at either joint for any section, and above 1.5 a wedge damps more than the flat
     plate by exactly its section factor (a blunt base adds lift per strip)."""
     from rocket_aero.supersonic import section_lift_factor
-    from rocket_core.config_tools import with_fields
-    cfg, mm = mission
-    fins = cfg.vehicle.fins.model_dump(exclude_unset=True)
-    fins.pop("leading_edge")
-    for section in ("flat_plate", "wedge", "double_wedge"):
-        g = Generator.from_config(with_fields(cfg, "vehicle", fins={**fins, "section": section}), mm)
+    gens = {section: with_fins(mission, section=section) for section in ("flat_plate", "wedge", "double_wedge")}
+    for section, g in gens.items():
         for joint in (0.9, 1.5):
             below, above = g.damping(joint - 1e-6, 0.0)[1], g.damping(joint + 1e-6, 0.0)[1]
             assert below < 0.0
             assert above == pytest.approx(below, rel=1e-4), (section, joint)
-        if section == "wedge":
-            flat = Generator.from_config(with_fields(cfg, "vehicle", fins={**fins, "section": "flat_plate"}), mm)
-            rise = g.shape.rise
-            assert g.damping(2.0, 0.0)[1] == pytest.approx(flat.damping(2.0, 0.0)[1]
-                                                           * section_lift_factor(2.0, 0.0, rise), rel=1e-12)
-            assert section_lift_factor(2.0, 0.0, rise) > 1.005
+    wedge, flat = gens["wedge"], gens["flat_plate"]
+    rise = wedge.shape.rise
+    assert wedge.damping(2.0, 0.0)[1] == pytest.approx(flat.damping(2.0, 0.0)[1]
+                                                       * section_lift_factor(2.0, 0.0, rise), rel=1e-12)
+    assert section_lift_factor(2.0, 0.0, rise) > 1.005
 
 
 def _pitot_cp(mach, gamma=1.4):
@@ -458,15 +459,8 @@ def test_a_blunted_leading_edge_has_the_modified_newtonian_drag_of_its_cylinder(
     diameter 2 r along the span: Lees' modified Newtonian theory over the front half, C_d = (2/3) C_p,max on the
     diameter (C_p,max behind the normal shock), cos^2 of the sweep. The sharp section gets none; the radius
     moves nothing else (lift, trailing edge, wave drag)."""
-    from rocket_core.config_tools import with_fields
-    cfg, mm = mission
-    fins = cfg.vehicle.fins.model_dump(exclude_unset=True)
-    fins.pop("leading_edge")
-    r = 0.4 * fins["thickness_m"]
-
-    def gen_of(**section):
-        return Generator.from_config(with_fields(cfg, "vehicle", fins={**fins, "section": "wedge", **section}), mm)
-    sharp, blunt = gen_of(), gen_of(leading_edge_radius_m=r)
+    r = 0.4 * mission[0].vehicle.fins.thickness_m
+    sharp, blunt = with_fins(mission, section="wedge"), with_fins(mission, section="wedge", leading_edge_radius_m=r)
     ts, tb = sharp.drag_terms(mach, False), blunt.drag_terms(mach, False)
     assert ts["fin_le"] == 0.0
     f = blunt.fins
