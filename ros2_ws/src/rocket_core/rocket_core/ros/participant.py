@@ -181,8 +181,15 @@ def spin_node(factory) -> int:
     Returns the exit code: 0 on a clean end or SIGINT, 2 on a config error,
     3 on a lockstep timeout, 1 on a model failure.
     """
+    from rocket_core.orphan import ORPHAN_LIMIT_S, start_orphan_guard
     from rocket_core.threads import pin_blas_threads
     pin_blas_threads()
+    # started by the launcher: end when it is gone (re-parented), so no node outlives it. The watch below
+    # stops cleanly; the guard has the kernel end the process ORPHAN_LIMIT_S later if that stop hangs
+    launcher = int(os.environ.get("ROCKET_TWIN_LAUNCHER_PID", "0") or 0)
+    start_orphan_guard(launcher, on_orphaned=lambda: print(
+        f"the launcher (pid {launcher}) is gone: this process ends within {ORPHAN_LIMIT_S} s",
+        file=sys.stderr, flush=True))
     rclpy.init(args=sys.argv)
     node = None
     code = EXIT_OK
@@ -212,8 +219,6 @@ def spin_node(factory) -> int:
             import cProfile
             prof = cProfile.Profile(time.thread_time)
             prof.enable()
-        # started by the launcher: end when it is gone (re-parented), so no node outlives it
-        launcher = int(os.environ.get("ROCKET_TWIN_LAUNCHER_PID", "0") or 0)
         done = Future()
 
         def _watch():
