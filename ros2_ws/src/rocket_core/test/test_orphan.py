@@ -26,45 +26,55 @@ REAPER = textwrap.dedent("""
     import ctypes, json, os, signal, subprocess, sys, time
     PR_SET_CHILD_SUBREAPER = 36
     assert ctypes.CDLL(None, use_errno=True).prctl(PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0) == 0
-    child_src, mode = sys.argv[1], sys.argv[2]
-    parent = subprocess.Popen([sys.executable, "-c",
-        "import subprocess, sys; c = subprocess.Popen([sys.executable, '-c', sys.argv[1], sys.argv[2]],"
-        " stdout=subprocess.PIPE, text=True); print(c.pid, c.stdout.readline().strip(), flush=True);"
-        " __import__('time').sleep(3600)", child_src, mode], stdout=subprocess.PIPE, text=True)
-    pid, said = parent.stdout.readline().split()
-    pid = int(pid)
-    time.sleep(2.0)                                    # twice the guard's limit: it must not fire yet
-    alive_before = os.path.exists(f"/proc/{pid}")
-    parent.kill(); parent.wait()
+    child_src, modes = sys.argv[1], sys.argv[2:]
+    parents, out = {}, {}
+    for mode in modes:                                 # both trees at once: one wait for the two
+        parents[mode] = subprocess.Popen([sys.executable, "-c",
+            "import subprocess, sys; c = subprocess.Popen([sys.executable, '-c', sys.argv[1], sys.argv[2]],"
+            " stdout=subprocess.PIPE, text=True); print(c.pid, c.stdout.readline().strip(), flush=True);"
+            " __import__('time').sleep(3600)", child_src, mode], stdout=subprocess.PIPE, text=True)
+    for mode, parent in parents.items():
+        pid, said = parent.stdout.readline().split()
+        out[mode] = {"pid": int(pid), "said": said, "signal": None, "after_s": None}
+    time.sleep(1.5)                                    # past the guard's limit: it must not fire yet
+    for mode, parent in parents.items():
+        out[mode]["alive_before"] = os.path.exists(f"/proc/{out[mode]['pid']}")
+        parent.kill(); parent.wait()
     t0 = time.monotonic()
-    while time.monotonic() - t0 < 4.0:                 # the orphan is now this process's child
-        done, status = os.waitpid(pid, os.WNOHANG)
-        if done:
-            print(json.dumps({"said": said, "alive_before": alive_before, "signal": os.WTERMSIG(status)
-                              if os.WIFSIGNALED(status) else None, "after_s": time.monotonic() - t0}))
-            break
+    waiting = {r["pid"]: r for r in out.values()}
+    while waiting and time.monotonic() - t0 < 2.5:     # the orphans are now this process's children
+        for pid, r in list(waiting.items()):
+            done, status = os.waitpid(pid, os.WNOHANG)
+            if done:
+                r["signal"] = os.WTERMSIG(status) if os.WIFSIGNALED(status) else None
+                r["after_s"] = time.monotonic() - t0
+                del waiting[pid]
         time.sleep(0.02)
-    else:
+    for pid in waiting:
         os.kill(pid, signal.SIGKILL); os.waitpid(pid, 0)
-        print(json.dumps({"said": said, "alive_before": alive_before, "signal": None, "after_s": None}))
+    print(json.dumps(out))
 """)
 
 
-def _tree(mode: str) -> dict:
-    p = subprocess.run([sys.executable, "-c", REAPER, CHILD, mode], capture_output=True, text=True, timeout=60)
+@pytest.fixture(scope="module")
+def trees() -> dict:
+    """mode -> what became of its child: said (guarded or not), alive_before (its parent's kill), signal and
+    after_s (its end, seconds after the kill; None where it outlived the wait and was killed here)."""
+    p = subprocess.run([sys.executable, "-c", REAPER, CHILD, "guard", "none"], capture_output=True, text=True,
+                       timeout=60)
     assert p.returncode == 0, p.stderr
     return json.loads(p.stdout.strip().splitlines()[-1])
 
 
-def test_a_hung_orphan_is_ended_by_sigalrm_within_the_limit():
-    r = _tree("guard")
+def test_a_hung_orphan_is_ended_by_sigalrm_within_the_limit(trees):
+    r = trees["guard"]
     assert r["said"] == "guarded" and r["alive_before"]          # the guard does nothing while the parent lives
     assert r["signal"] == signal.SIGALRM
     assert 0.9 < r["after_s"] < 1.0 + 0.05 + 1.0                   # limit_s, one poll, and a loaded machine's slack
 
 
-def test_without_the_guard_the_hung_child_outlives_its_parent():
-    r = _tree("none")
+def test_without_the_guard_the_hung_child_outlives_its_parent(trees):
+    r = trees["none"]
     assert r["said"] == "unguarded" and r["alive_before"] and r["signal"] is None
 
 
