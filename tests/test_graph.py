@@ -8,6 +8,7 @@ import signal
 import subprocess
 import sys
 import time
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -713,7 +714,27 @@ def test_no_node_outlives_a_killed_launcher(tmp_path):
     assert len(list(node_processes(cfg))) == len(PARTICIPANTS)
     proc.kill()
     proc.wait(timeout=10)
-    assert _gone_within(cfg, 10.0), f"nodes left: {[pid for pid, _ in node_processes(cfg)]}"
+    assert _gone_within(cfg, 10.0), _left_behind(cfg, tmp_path / "runs" / "orphans" / "logs")
+
+
+def _left_behind(cfg: Path, logs: Path) -> str:
+    """What a failure needs to say where a node's stop hung: each node left, the kernel wait channel of each of
+    its threads, and the end of its log."""
+    from rocket_core.schedule import EXECUTABLES
+    participant = {exe: name for name, (_, exe) in EXECUTABLES.items()}
+    lines = []
+    for pid, argv in node_processes(cfg):
+        name = next((participant[Path(a).name] for a in argv if Path(a).name in participant), "?")
+        chans = Counter()
+        for task in Path(f"/proc/{pid}/task").glob("*"):
+            try:
+                chans[f"{(task / 'comm').read_text().strip()}:{(task / 'wchan').read_text().strip()}"] += 1
+            except OSError:
+                pass
+        log = logs / f"{name}.log"
+        tail = log.read_text(errors="replace").splitlines()[-4:] if log.is_file() else []
+        lines.append(f"{name} (pid {pid}) threads {dict(chans)}; log ends {tail}")
+    return "nodes left: " + " | ".join(lines)
 
 
 def test_view_writes_an_rrd_that_rerun_reads_back(nominal, nominal_flight, tmp_path):
