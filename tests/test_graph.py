@@ -714,17 +714,14 @@ def test_no_node_outlives_a_killed_launcher(tmp_path):
     assert len(list(node_processes(cfg))) == len(PARTICIPANTS)
     proc.kill()
     proc.wait(timeout=10)
-    assert _gone_within(cfg, 10.0), _left_behind(cfg, tmp_path / "runs" / "orphans" / "logs")
+    assert _gone_within(cfg, 10.0), _left_behind(proc.pid, tmp_path / "runs" / "orphans" / "logs")
 
 
-def _left_behind(cfg: Path, logs: Path) -> str:
-    """What a failure needs to say where a node's stop hung: each node left, the kernel wait channel of each of
-    its threads, and the end of its log."""
-    from rocket_core.schedule import EXECUTABLES
-    participant = {exe: name for name, (_, exe) in EXECUTABLES.items()}
+def _left_behind(launcher_pid: int, logs: Path) -> str:
+    """What a failure needs to say where a node's stop hung: each node of the launcher left, the kernel wait
+    channel of each of its threads, and the end of its log."""
     lines = []
-    for pid, argv in node_processes(cfg):
-        name = next((participant[Path(a).name] for a in argv if Path(a).name in participant), "?")
+    for name, pid in nodes_of_launcher(launcher_pid).items():
         chans = Counter()
         for task in Path(f"/proc/{pid}/task").glob("*"):
             try:
