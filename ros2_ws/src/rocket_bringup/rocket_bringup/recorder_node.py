@@ -26,9 +26,10 @@ from rocket_msgs.msg import RunStatus, StepAck
 
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.guard import UNKNOWN_NODE
-from rocket_core.ros.participant import EXIT_OK, load_node_config, msg_class, spin_node, steady_timer
+from rocket_core.ros.participant import (EXIT_OK, load_node_config, msg_class, producers_of, spin_node, steady_timer,
+                                         wait_matched)
 from rocket_core.ros.qos import offered_qos_yaml, profile
-from rocket_core.schedule import ACK_EVERY, TOPICS, acknowledges, outputs_of, publish_delays_s
+from rocket_core.schedule import ACK_EVERY, TOPICS, acknowledges, inputs_of, outputs_of, publish_delays_s
 
 from .mcap_io import BagWriter, stamp_ns
 
@@ -50,12 +51,16 @@ class RecorderNode(Node):
         self.last_step = {}
         self.sensor_acked = -1         # the last sensor acknowledgement written (the drain waits for the final one)
         delays = publish_delays_s(self.cfg)
+        subs = {}
         for key, topic in TOPICS.items():
             qos = profile(topic.qos)
             self.bag.add_topic(topic.name, topic.type, offered_qos_yaml(topic))
             delay_ns = round(delays.get(key, 0.0) * 1e9)
-            self.create_subscription(msg_class(topic.type), topic.name, self._make_cb(key, topic.name, delay_ns), qos,
-                                     raw=True)
+            subs[key] = self.create_subscription(msg_class(topic.type), topic.name,
+                                                 self._make_cb(key, topic.name, delay_ns), qos, raw=True)
+        # ready once it has also discovered the writers of what the schedule has it record (wait_matched)
+        self.subs = {k: subs[k] for k in inputs_of("recorder")}
+        self.sources, self.settling_in = producers_of(self.subs), {}
         (ack,) = outputs_of("recorder")
         self.ack_pub = self.create_publisher(StepAck, TOPICS[ack].name, profile(TOPICS[ack].qos))
         self.ready_pub = self.create_publisher(StepAck, TOPICS["ready"].name, profile("latched"))
@@ -141,7 +146,8 @@ class RecorderNode(Node):
                 self.exit_code = EXIT_OK
             return
         if not self.is_ready:
-            if self.ready_pub.get_subscription_count() >= 1 and self.ack_pub.get_subscription_count() >= 1:
+            if (self.ready_pub.get_subscription_count() >= 1 and self.ack_pub.get_subscription_count() >= 1
+                    and not wait_matched(self, self.subs, self.sources, self.settling_in)):
                 self.ready_pub.publish(cv.ack_to_cdr(StepAck.READY, 0.0, "recorder"))
                 self.is_ready = True
             return

@@ -1,7 +1,7 @@
 """dynamics node: owns sim time, publishes /clock and the state, advances in lockstep.
 
 Start-up: waits for /lockstep/ready from every participant (the recorder included) and
-for its own publishers to be matched, then publishes step 0. Step k -> k+1 happens
+for its own publishers and subscriptions to be matched, then publishes step 0. Step k -> k+1 happens
 only when the environment, aero and recovery messages stamped t_k and the sensor and
 recorder acknowledgements of an earlier step are in (rocket_core.schedule.needed_steps).
 A participant silent for ``participant_timeout_s`` aborts the run with an error naming
@@ -24,7 +24,7 @@ from rocket_core.pacing import LATE_TOLERANCE_S, Pacer, Progress, phase_name
 from rocket_core.ros import conversions as cv
 from rocket_core.ros.guard import InputCheck, refusal
 from rocket_core.ros.participant import (EXIT_ERROR, EXIT_OK, EXIT_TIMEOUT, load_node_config, msg_class,
-                                         spin_node, steady_timer, wait_matched)
+                                         producers_of, spin_node, steady_timer, wait_matched)
 from rocket_core.ros.qos import topic_profile
 from rocket_core.schedule import (ACK_TOPICS, PARTICIPANTS, TOPICS, inputs_of, needed_steps, outputs_of, producer_of,
                                   subscribers_of)
@@ -57,8 +57,9 @@ class DynamicsNode(Node):
         self.buf = {k: {} for k in ins if k not in ACK_TOPICS}
         self.checks = {k: InputCheck(k, self.dt) for k in self.buf}
         self.acked = {k: -1 for k in ACK_TOPICS}
-        for k, c in ins.items():
-            self.create_subscription(c, TOPICS[k].name, self._make_cb(k), topic_profile(k), raw=True)
+        self.subs = {k: self.create_subscription(c, TOPICS[k].name, self._make_cb(k), topic_profile(k), raw=True)
+                     for k, c in ins.items()}
+        self.sources, self.settling_in = producers_of(self.subs), {}
         self.ready = set()
         self.create_subscription(StepAck, TOPICS["ready"].name, self._on_ready, topic_profile("ready"))
         self.pending = []
@@ -217,7 +218,8 @@ class DynamicsNode(Node):
             return
         if not self.running:
             want = set(PARTICIPANTS) - {"dynamics"}
-            unmatched = wait_matched(self, self.pubs, self.expected, self.settling)
+            unmatched = (wait_matched(self, self.pubs, self.expected, self.settling)
+                         + wait_matched(self, self.subs, self.sources, self.settling_in))
             if want <= self.ready and not unmatched:
                 self.get_logger().info(f"all participants ready after {now - self.t0:.1f} s; starting lockstep")
                 self.running = True

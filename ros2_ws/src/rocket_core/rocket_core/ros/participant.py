@@ -4,8 +4,8 @@ A participant subscribes to its inputs (raw CDR, decoded by rocket_core.ros.conv
 models' data), buffers them by step, and when every input of step k has arrived calls the model
 step and publishes its outputs stamped t_k (CDR bytes). It
 announces itself on /lockstep/ready (latched) once every one of its publishers is
-matched by all the subscribers the schedule names, so the run starts only when no
-message can be lost. It stops when /lockstep/status says the run ended, and on its own
+matched by all the subscribers the schedule names and every one of its subscriptions by
+its topic's producer (``wait_matched``), so the run starts only when no message can be lost. It stops when /lockstep/status says the run ended, and on its own
 with an error naming the silent node and topic when no input arrives for
 ``participant_timeout_s`` of wall-clock time.
 """
@@ -22,6 +22,7 @@ import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from rclpy.subscription import Subscription
 from rclpy.task import Future
 from rcl_interfaces.msg import ParameterDescriptor
 from rocket_msgs.msg import RunStatus, StepAck
@@ -53,29 +54,43 @@ def msg_class(type_name: str):
     return getattr(importlib.import_module(f"{pkg}.msg"), name)
 
 
-def wait_matched(node: Node, pubs: dict, required: dict, since: dict) -> list:
-    """Topic keys whose publisher is not yet matched by every subscriber it must reach.
+def wait_matched(node: Node, endpoints: dict, required: dict, since: dict) -> list:
+    """Topic keys whose endpoint is not yet matched by every endpoint it must reach: a publisher by the
+    participants that subscribe to its topic, a subscription by the participants that publish on it.
 
-    ``required`` names, per topic key, the participants (node names) that subscribe to it. A count
-    alone is not enough: any other subscriber on the topic (a user's stack, a second recorder) would
+    Both sides are looked at because DDS matches each side on its own: a writer that has discovered a
+    reader sends to it, but the reader takes nothing from a writer it has not discovered yet. Where a
+    discovery message is lost (the hosts' lossy links), the reader's side can lag the writer's until the
+    discovery traffic is repaired; a run started on the writers' side alone stalled 0.6 to 1 s at the
+    start in 3 of 44 tries there, none in 25 with both sides (the README's lockstep protocol).
+
+    ``required`` names, per topic key, the participants (node names) on the other side. A count
+    alone is not enough: any other endpoint on the topic (a user's stack, a second recorder) would
     make up the number while a participant is still unmatched, and the participant would miss step 0.
-    So the named participants must be among the subscriptions discovered on the topic, and the
-    publisher matched by at least as many subscriptions as were discovered. A reader in another DDS
-    partition (rocket_bringup.isolation: another run's node) is discovered but never matched: once the
-    named ones are in and matched at least in number, the rest is waited for ``SETTLE_S`` at most
+    So the named participants must be among the endpoints discovered on the topic, and this one
+    matched by at least as many as were discovered. An endpoint in another DDS partition
+    (rocket_bringup.isolation: another run's node) is discovered but never matched: once the named
+    ones are in and matched at least in number, the rest is waited for ``SETTLE_S`` at most
     (``since``, kept by the caller, holds when that began per topic).
     """
     out = []
     now = time.monotonic()
-    for k, p in pubs.items():
-        found = node.get_subscriptions_info_by_topic(p.topic_name)
-        count = p.get_subscription_count()
+    for k, e in endpoints.items():
+        if isinstance(e, Subscription):
+            found, count = node.get_publishers_info_by_topic(e.topic_name), e.get_publisher_count()
+        else:
+            found, count = node.get_subscriptions_info_by_topic(e.topic_name), e.get_subscription_count()
         if not required[k] <= {i.node_name for i in found} or count < len(required[k]):
             since.pop(k, None)
             out.append(k)
         elif count < len(found) and now - since.setdefault(k, now) < SETTLE_S:
             out.append(k)
     return out
+
+
+def producers_of(subs: dict) -> dict:
+    """Per topic key of ``subs``, the participants that publish on it (``wait_matched``'s ``required``)."""
+    return {k: set(TOPICS[k].producers) for k in subs}
 
 
 def steady_timer(node: Node, period: float, cb):
@@ -103,13 +118,14 @@ class Participant(Node):
         self.timeout = self.cfg.mission.participant_timeout_s
         self.pubs = {k: self.create_publisher(cls, TOPICS[k].name, topic_profile(k)) for k, cls in outputs.items()}
         self.expected = {k: set(subscribers_of(k)) for k in outputs}
-        self.settling = {}
+        self.settling, self.settling_in = {}, {}
         self.ready_pub = self.create_publisher(StepAck, TOPICS["ready"].name, topic_profile("ready"))
         self.inputs = tuple(inputs)
         self.checks = {k: InputCheck(k, self.dt) for k in inputs}
         self.buf = {}
-        self.subs = [self.create_subscription(cls, TOPICS[k].name, self._make_cb(k), topic_profile(k), raw=True)
-                     for k, cls in inputs.items()]
+        self.subs = {k: self.create_subscription(cls, TOPICS[k].name, self._make_cb(k), topic_profile(k), raw=True)
+                     for k, cls in inputs.items()}
+        self.sources = producers_of(self.subs)
         self.create_subscription(RunStatus, TOPICS["status"].name, self._on_status, topic_profile("status"))
         self.is_ready = False
         self.last_input = time.monotonic()
@@ -145,7 +161,8 @@ class Participant(Node):
 
     def _tick(self):
         if not self.is_ready:
-            missing = wait_matched(self, self.pubs, self.expected, self.settling)
+            missing = (wait_matched(self, self.pubs, self.expected, self.settling)
+                       + wait_matched(self, self.subs, self.sources, self.settling_in))
             if not missing and self.ready_pub.get_subscription_count() >= 1:
                 self.ready_pub.publish(cv.ack_to_cdr(StepAck.READY, 0.0, self.participant))
                 self.is_ready = True
