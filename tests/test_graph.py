@@ -353,6 +353,61 @@ def assert_mcap_reads(path: Path):
     return msgs
 
 
+def test_the_summary_of_a_recording_with_a_refused_sender_is_the_flight_the_nodes_took(seeded, tmp_path):
+    """A recorder in the run's partition records what a misbehaving sender puts on the lockstep topics (the run
+    then stops on it, above). The summary reads the flight the nodes took: the messages their input check
+    accepts. The clean seeded recording, copied with the intruder's NaN, 1e300, out-of-sequence (ahead, step 0
+    again) and negative-stamp messages before every state and aero-load message and after the last, gives the
+    flight of the clean one, every column bit for bit; read as the messages came (the last one of a step kept),
+    step 0 and the steps past the end would be the intruder's."""
+    from mcap.reader import make_reader
+    from mcap.writer import Writer
+    from rclpy.serialization import serialize_message
+    sys.path.insert(0, str(Path(__file__).parent / "tools"))
+    from intrude import bad_message
+    from rocket_core.ros import conversions as cv
+    from rocket_core.ros.participant import msg_class
+    clean = seeded["results"][0].mcap
+    dt = load_config(seeded["cfg"]).mission.exchange_step_s
+    keys = {TOPICS[k].name: k for k in ("state", "aero_loads")}
+    copy = tmp_path / "intruded.mcap"
+    with open(clean, "rb") as f, open(copy, "wb") as g:
+        reader, writer = make_reader(f), Writer(g)
+        writer.start(profile="ros2", library="test")
+        summary = reader.get_summary()
+        schema_ids = {sid: writer.register_schema(sc.name, sc.encoding, sc.data) for sid, sc in summary.schemas.items()}
+        chan = {cid: writer.register_channel(c.topic, c.message_encoding, schema_ids[c.schema_id], c.metadata)
+                for cid, c in summary.channels.items()}
+        last = {}
+
+        def intrude(cid, key, kind, step, log_time):
+            # bad_message claims step + 1 (nan, huge, negative stamp), step + 1 + step % 3 (ahead) or 0 (again)
+            bad = serialize_message(bad_message(msg_class(TOPICS[key].type), kind, step, dt))
+            writer.add_message(chan[cid], log_time, bad, log_time)
+
+        for _schema, channel, message in reader.iter_messages():
+            key = keys.get(channel.topic)
+            if key is not None:       # before step k: k itself (NaN, 1e300, stamp -5 s) and a step ahead of k
+                step = cv.READERS[key][0].decode(message.data)[STEP]
+                last[channel.id] = (key, step)
+                for kind in ("nan", "huge", "negative_stamp"):
+                    intrude(channel.id, key, kind, step - 1, message.log_time)
+                intrude(channel.id, key, "ahead", step, message.log_time)
+            writer.add_message(chan[channel.id], message.log_time, message.data, message.publish_time, message.sequence)
+            if key is not None:       # after it: step 0 again
+                intrude(channel.id, key, "again", step, message.log_time)
+        for cid, (key, step) in last.items():     # and a step past the last, not the next one
+            intrude(cid, key, "ahead", step + 1, message.log_time + 1)
+        writer.finish()
+    got, want = flight_from_mcap(copy, dt=dt), flight_from_mcap(clean, dt=dt)
+    assert len(got.t) == len(want.t) > 800
+    for col in ("t", "latitude_deg", "longitude_deg", "height_agl_m", "speed_mps", "mach", "dynamic_pressure_pa",
+                "alpha_rad", "beta_rad", "mass_kg", "thrust_n"):
+        assert np.array_equal(getattr(got, col), getattr(want, col)), col
+    assert got.final_state == want.final_state
+    assert summarize(got).to_json() == summarize(want).to_json()      # (NaN for the events not reached)
+
+
 # one of each node shell: dynamics (the lockstep's owner), the participant shell (environment, aero
 # and recovery run the same class as the sensor node) and the recorder
 @pytest.mark.parametrize("victim", ("dynamics", "virtual_sensor", "recorder"))

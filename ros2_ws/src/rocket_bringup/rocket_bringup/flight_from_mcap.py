@@ -17,12 +17,19 @@ def stamp_s(h) -> float:
     return h.stamp.sec + h.stamp.nanosec * 1e-9
 
 
-def flight_from_mcap(path: Path, accel_range: float | None = None):
+def flight_from_mcap(path: Path, accel_range: float | None = None, dt: float | None = None):
     """FlightResult of the run recorded in `path` (one row per step with state and aero).
+
+    The recording keeps what came on the wire, a sender the run refused included (one with the run's DDS
+    partition); the flight is what the nodes took: of /rocket/state and /rocket/aero_loads, in the order recorded,
+    the messages the nodes' own input check (rocket_core.ros.guard.InputCheck) accepts, steps 0, 1, 2, ... each
+    once, finite and of physical size, stamped at their step where ``dt`` (the exchange step [s]) is given.
 
     accel_range: the accelerometer's full scale [m/s^2]; with it, the IMU samples with an axis at
     full scale are counted (``imu_saturated_samples``), else that count is -1.
     """
+    from rocket_core.ros.guard import InputCheck
+    checks = {"/rocket/state": InputCheck("state", dt), "/rocket/aero_loads": InputCheck("aero_loads", dt)}
     states, aeros, events = {}, {}, []
     saturated = 0
     pacing = {}
@@ -30,6 +37,8 @@ def flight_from_mcap(path: Path, accel_range: float | None = None):
     with AnyReader([Path(path)]) as reader:
         conns = [c for c in reader.connections if c.topic in topics]    # the IMU only to count saturation
         for conn, _, raw in reader.messages(connections=conns):
+            if conn.topic in checks and checks[conn.topic].take(raw)[2] is not None:
+                continue                     # not a message the run's nodes took (see above)
             msg = reader.deserialize(raw, conn.msgtype)
             if conn.topic == "/rocket/state":
                 states[msg.step] = msg

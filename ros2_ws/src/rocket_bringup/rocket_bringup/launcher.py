@@ -454,7 +454,8 @@ def main_run(config_path, name=None, runs_dir=None, domain_id=None, plots: bool 
     print(res.message, file=sys.stderr if res.code else sys.stdout)
     if res.mcap.exists():
         try:
-            flight = flight_from_mcap(res.mcap, load_config(config_path).sensors.imu.accel.range)
+            cfg = load_config(config_path)
+            flight = flight_from_mcap(res.mcap, cfg.sensors.imu.accel.range, cfg.mission.exchange_step_s)
         except Exception as exc:   # a run stopped before step 0 has nothing to summarise
             print(f"no summary: {exc}", file=sys.stderr)
             return res.code

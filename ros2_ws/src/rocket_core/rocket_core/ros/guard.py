@@ -38,7 +38,8 @@ def _float_mask(codec) -> tuple:
 class InputCheck:
     """The sequence and value check of one per-step input topic (a key of conversions.READERS)."""
 
-    def __init__(self, key: str, dt: float):
+    def __init__(self, key: str, dt: float | None):
+        """dt: the exchange step [s]; None: the stamps are not checked (a recording read without its config)."""
         self.key = key
         self.topic = TOPICS[key].name
         self.codec = cv.READERS[key][0]
@@ -59,7 +60,7 @@ class InputCheck:
         step = v[cv.STEP]
         if step != self.next_step:
             return f"step {step} arrived where step {self.next_step} was due (out of sequence)"
-        if (v[0], v[1]) != cv.stamp_pair(step * self.dt):
+        if self.dt is not None and (v[0], v[1]) != cv.stamp_pair(step * self.dt):
             return f"stamp {v[0]} s {v[1]} ns is not the time of step {step} ({step * self.dt:.6f} s)"
         # one pass: the sum of the magnitudes is NaN for a NaN anywhere, inf for an infinity, and above LIMIT
         # for any field above it (physical values sum to far less: about 1e8 for a state)
