@@ -39,10 +39,10 @@ mc: $(BUILD)
 	$(RUNSH) && python -m rocket_bringup.cli mc --config $(CONFIG) --flights $(or $(FLIGHTS),1000)
 
 test: $(BUILD)
-	$(RUNSH) && python -m pytest -q
+	$(RUNSH) && python -m pytest -q -n 2 --dist loadgroup
 
 test-fast: $(BUILD)
-	$(RUNSH) && python -m pytest -q -m "not graph"
+	$(RUNSH) && python -m pytest -q -n 2 -m "not graph"
 
 bench: $(BUILD)
 	$(RUNSH) && python bench/bench_runtime.py

@@ -42,3 +42,12 @@ def short_dataset(tmp_path_factory):
                                                               "environment.gust.enabled": True})
     cfg = load_config(src)
     return cfg, dataset.write_dataset(cfg, 2, tmp / "ds", workers=2, progress=False), tmp
+
+
+@pytest.hookimpl(tryfirst=True)     # before xdist reads the groups
+def pytest_collection_modifyitems(items):
+    """Under `pytest -n N --dist loadgroup` (make test) every test that starts the node graph runs on one worker,
+    one after the other, as without xdist; the rest are shared out among the workers beside them."""
+    for item in items:
+        if item.get_closest_marker("graph"):
+            item.add_marker(pytest.mark.xdist_group("graph"))

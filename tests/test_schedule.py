@@ -2,7 +2,6 @@
 runner executes it, every node's subscriptions and publications come from it, the launch file starts its
 participants; and the review items of issue 10 that are behaviour."""
 import math
-import os
 import subprocess
 import sys
 import types
@@ -62,8 +61,9 @@ def nodes(default_config_path, tmp_path_factory):
     from rocket_recovery.recovery_node import RecoveryNode
     from rocket_virtual_sensor.sensor_node import SensorNode
     run_dir = tmp_path_factory.mktemp("wiring")
-    os.environ["ROS_DOMAIN_ID"] = "187"
-    rclpy.init(args=["--ros-args", "-p", f"config_file:={default_config_path}", "-p", f"run_dir:={run_dir}"])
+    # a domain of its own (no run uses 194), so that a graph test beside it on another worker never meets these names
+    rclpy.init(args=["--ros-args", "-p", f"config_file:={default_config_path}", "-p", f"run_dir:={run_dir}"],
+               domain_id=194)
     built = {}
     try:
         for name, cls in (("dynamics", DynamicsNode), ("environment", EnvironmentNode), ("aero", AeroNode),
