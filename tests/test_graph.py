@@ -356,10 +356,12 @@ def assert_mcap_reads(path: Path):
 def test_the_summary_of_a_recording_with_a_refused_sender_is_the_flight_the_nodes_took(seeded, tmp_path):
     """A recorder in the run's partition records what a misbehaving sender puts on the lockstep topics (the run
     then stops on it, above). The summary reads the flight the nodes took: the messages their input check
-    accepts. The clean seeded recording, copied with the intruder's NaN, 1e300, out-of-sequence (ahead, step 0
-    again) and negative-stamp messages before every state and aero-load message and after the last, gives the
-    flight of the clean one, every column bit for bit; read as the messages came (the last one of a step kept),
-    step 0 and the steps past the end would be the intruder's."""
+    accepts, in the order heard. The clean seeded recording, copied with the intruder's NaN, 1e300 and wrong-stamp
+    messages of the step due and one of a step ahead before every state and aero-load message, step 0 again
+    after it, and a step past the last, each logged at its own stamp as the recorder logs them, gives the
+    flight of the clean one, every column bit for bit. Read with the last message of a step kept, or checked
+    in log-time order instead of the order heard, the intruder's steps ahead extend the flight past its end
+    (904 rows against 901: both fail this test)."""
     from mcap.reader import make_reader
     from mcap.writer import Writer
     from rclpy.serialization import serialize_message
@@ -381,9 +383,11 @@ def test_the_summary_of_a_recording_with_a_refused_sender_is_the_flight_the_node
         last = {}
 
         def intrude(cid, key, kind, step, log_time):
-            # bad_message claims step + 1 (nan, huge, negative stamp), step + 1 + step % 3 (ahead) or 0 (again)
+            # bad_message claims step + 1 (nan, huge, negative stamp), step + 1 + step % 3 (ahead) or 0 (again);
+            # logged at its stamp (the recorder's log time), the negative one (which it refuses) beside the run's
             bad = serialize_message(bad_message(msg_class(TOPICS[key].type), kind, step, dt))
-            writer.add_message(chan[cid], log_time, bad, log_time)
+            t = log_time if kind == "negative_stamp" else mcap_io.stamp_ns(bad, TOPICS[key].type)
+            writer.add_message(chan[cid], t, bad, t)
 
         for _schema, channel, message in reader.iter_messages():
             key = keys.get(channel.topic)
@@ -397,7 +401,7 @@ def test_the_summary_of_a_recording_with_a_refused_sender_is_the_flight_the_node
             if key is not None:       # after it: step 0 again
                 intrude(channel.id, key, "again", step, message.log_time)
         for cid, (key, step) in last.items():     # and a step past the last, not the next one
-            intrude(cid, key, "ahead", step + 1, message.log_time + 1)
+            intrude(cid, key, "ahead", step + 1, None)
         writer.finish()
     got, want = flight_from_mcap(copy, dt=dt), flight_from_mcap(clean, dt=dt)
     assert len(got.t) == len(want.t) > 800

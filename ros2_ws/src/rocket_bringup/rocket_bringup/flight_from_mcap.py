@@ -17,19 +17,34 @@ def stamp_s(h) -> float:
     return h.stamp.sec + h.stamp.nanosec * 1e-9
 
 
+def lockstep_taken(path: Path, dt: float | None = None) -> dict:
+    """{topic: {step: bytes}}: of /rocket/state and /rocket/aero_loads, the messages the run's nodes took. In the
+    order the recorder heard them (the file's order: its log times are the stamps, which a sender may set), what
+    the nodes' own input check (rocket_core.ros.guard.InputCheck) accepts: steps 0, 1, 2, ... each once, finite
+    and of physical size, stamped at their step where ``dt`` (the exchange step [s]) is given."""
+    from mcap.reader import make_reader
+
+    from rocket_core.ros.guard import InputCheck
+    checks = {"/rocket/state": InputCheck("state", dt), "/rocket/aero_loads": InputCheck("aero_loads", dt)}
+    taken = {t: {} for t in checks}
+    with open(path, "rb") as f:
+        for _schema, channel, message in make_reader(f).iter_messages(topics=list(checks), log_time_order=False):
+            step, _, problem = checks[channel.topic].take(message.data)
+            if problem is None:
+                taken[channel.topic][step] = bytes(message.data)
+    return taken
+
+
 def flight_from_mcap(path: Path, accel_range: float | None = None, dt: float | None = None):
     """FlightResult of the run recorded in `path` (one row per step with state and aero).
 
     The recording keeps what came on the wire, a sender the run refused included (one with the run's DDS
-    partition); the flight is what the nodes took: of /rocket/state and /rocket/aero_loads, in the order recorded,
-    the messages the nodes' own input check (rocket_core.ros.guard.InputCheck) accepts, steps 0, 1, 2, ... each
-    once, finite and of physical size, stamped at their step where ``dt`` (the exchange step [s]) is given.
+    partition); the flight is what the nodes took (lockstep_taken).
 
     accel_range: the accelerometer's full scale [m/s^2]; with it, the IMU samples with an axis at
     full scale are counted (``imu_saturated_samples``), else that count is -1.
     """
-    from rocket_core.ros.guard import InputCheck
-    checks = {"/rocket/state": InputCheck("state", dt), "/rocket/aero_loads": InputCheck("aero_loads", dt)}
+    taken = lockstep_taken(path, dt)
     states, aeros, events = {}, {}, []
     saturated = 0
     pacing = {}
@@ -37,13 +52,10 @@ def flight_from_mcap(path: Path, accel_range: float | None = None, dt: float | N
     with AnyReader([Path(path)]) as reader:
         conns = [c for c in reader.connections if c.topic in topics]    # the IMU only to count saturation
         for conn, _, raw in reader.messages(connections=conns):
-            if conn.topic in checks and checks[conn.topic].take(raw)[2] is not None:
-                continue                     # not a message the run's nodes took (see above)
             msg = reader.deserialize(raw, conn.msgtype)
-            if conn.topic == "/rocket/state":
-                states[msg.step] = msg
-            elif conn.topic == "/rocket/aero_loads":
-                aeros[msg.step] = msg
+            if conn.topic in taken:
+                if taken[conn.topic].get(msg.step) == bytes(raw):   # not one the run's nodes refused
+                    (states if conn.topic == "/rocket/state" else aeros)[msg.step] = msg
             elif conn.topic == "/imu/data":
                 a = msg.linear_acceleration
                 if accel_range is not None and max(abs(a.x), abs(a.y), abs(a.z)) >= accel_range * (1 - 1e-9):
