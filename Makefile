@@ -42,7 +42,7 @@ test: $(BUILD)
 	$(RUNSH) && python -m pytest -q -n 2 --dist loadgroup
 
 test-fast: $(BUILD)
-	$(RUNSH) && python -m pytest -q -n 2 -m "not graph"
+	$(RUNSH) && python -m pytest -q -n 2 -m "not graph and not docker"
 
 bench: $(BUILD)
 	$(RUNSH) && python bench/bench_runtime.py
