@@ -1,12 +1,14 @@
-"""Read a recorded run back into a FlightResult with ``rosbags`` (independent of rclpy)."""
+"""Read a recorded run back into a FlightResult with ``mcap`` and ``rosbags`` (independent of rclpy)."""
 from __future__ import annotations
 
 from pathlib import Path
 from types import SimpleNamespace
 
+from mcap.reader import make_reader
 from rosbags.highlevel import AnyReader
 
 from rocket_core.results import RowRecorder
+from rocket_core.ros.guard import InputCheck
 from rocket_core.types import FlightEvent
 
 TOPICS = ("/rocket/state", "/rocket/aero_loads", "/rocket/events", "/imu/data", "/lockstep/status")
@@ -17,50 +19,38 @@ def stamp_s(h) -> float:
     return h.stamp.sec + h.stamp.nanosec * 1e-9
 
 
-def lockstep_taken(path: Path, dt: float | None = None) -> dict:
-    """{topic: {step: bytes}}: of /rocket/state and /rocket/aero_loads, the messages the run's nodes took. In the
-    order the recorder heard them (the file's order: its log times are the stamps, which a sender may set), what
-    the nodes' own input check (rocket_core.ros.guard.InputCheck) accepts: steps 0, 1, 2, ... each once, finite
-    and of physical size, stamped at their step where ``dt`` (the exchange step [s]) is given."""
-    from mcap.reader import make_reader
-
-    from rocket_core.ros.guard import InputCheck
-    checks = {"/rocket/state": InputCheck("state", dt), "/rocket/aero_loads": InputCheck("aero_loads", dt)}
-    taken = {t: {} for t in checks}
-    with open(path, "rb") as f:
-        for _schema, channel, message in make_reader(f).iter_messages(topics=list(checks), log_time_order=False):
-            step, _, problem = checks[channel.topic].take(message.data)
-            if problem is None:
-                taken[channel.topic][step] = bytes(message.data)
-    return taken
-
-
 def flight_from_mcap(path: Path, accel_range: float | None = None, dt: float | None = None):
     """FlightResult of the run recorded in `path` (one row per step with state and aero).
 
     The recording keeps what came on the wire, a sender the run refused included (one with the run's DDS
-    partition); the flight is what the nodes took (lockstep_taken).
+    partition); the flight is what the nodes took. The file is read in the order the recorder heard its
+    messages (the file's order: its log times are the stamps, which a sender may set), and of /rocket/state and
+    /rocket/aero_loads only what the nodes' own input check (rocket_core.ros.guard.InputCheck) accepts is kept:
+    steps 0, 1, 2, ... each once, finite and of physical size, stamped at their step where ``dt`` (the exchange
+    step [s]) is given.
 
     accel_range: the accelerometer's full scale [m/s^2]; with it, the IMU samples with an axis at
     full scale are counted (``imu_saturated_samples``), else that count is -1.
     """
-    taken = lockstep_taken(path, dt)
+    checks = {"/rocket/state": InputCheck("state", dt), "/rocket/aero_loads": InputCheck("aero_loads", dt)}
     states, aeros, events = {}, {}, []
     saturated = 0
     pacing = {}
     topics = TOPICS if accel_range is not None else tuple(t for t in TOPICS if t != "/imu/data")
-    with AnyReader([Path(path)]) as reader:
-        conns = [c for c in reader.connections if c.topic in topics]    # the IMU only to count saturation
-        for conn, _, raw in reader.messages(connections=conns):
-            msg = reader.deserialize(raw, conn.msgtype)
-            if conn.topic in taken:
-                if taken[conn.topic].get(msg.step) == bytes(raw):   # not one the run's nodes refused
-                    (states if conn.topic == "/rocket/state" else aeros)[msg.step] = msg
-            elif conn.topic == "/imu/data":
+    # rosbags' reader for the message types (the file's own schemas), mcap's for the file's order
+    with AnyReader([Path(path)]) as reader, open(path, "rb") as f:
+        for schema, channel, message in make_reader(f).iter_messages(topics=list(topics), log_time_order=False):
+            topic = channel.topic
+            if topic in checks and checks[topic].take(message.data)[2] is not None:
+                continue                                     # one the run's nodes refused
+            msg = reader.deserialize(message.data, schema.name)
+            if topic in checks:
+                (states if topic == "/rocket/state" else aeros)[msg.step] = msg
+            elif topic == "/imu/data":
                 a = msg.linear_acceleration
                 if accel_range is not None and max(abs(a.x), abs(a.y), abs(a.z)) >= accel_range * (1 - 1e-9):
                     saturated += 1
-            elif conn.topic == "/lockstep/status":
+            elif topic == "/lockstep/status":
                 if getattr(msg, "real_time_factor", 0.0) > 0.0:
                     pacing = dict(real_time_factor=float(msg.real_time_factor), late_steps=int(msg.late_steps),
                                   max_lateness_s=float(msg.max_lateness_s))
