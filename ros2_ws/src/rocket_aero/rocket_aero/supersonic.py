@@ -95,10 +95,12 @@ def _collocation(x, r, mach: float, n_nodes: int, at=()):
         raise ValueError(f"linear supersonic body theory needs Mach > 1, got {mach}")
     beta = math.sqrt(mach * mach - 1.0)
     foot = x - beta * r                       # Mach foot of each station on the axis
-    # collocate where the foot moves aft monotonically (the body lies inside its Mach cone)
-    start = int(np.argmax(foot > 0.0))
-    if start == 0 and not foot[0] > 0.0:
+    # collocate where the foot moves aft monotonically (the body lies inside its Mach cone): from the first station
+    # behind the tip whose foot lies behind it (the tip's own foot is the first node, 0, whatever rounding leaves in r)
+    ahead = foot[1:] > 0.0
+    if not ahead.any():
         raise ValueError("the body is blunter than its Mach cone everywhere")
+    start = 1 + int(np.argmax(ahead))
     tail = foot[start:]
     if np.any(np.diff(tail) <= 0.0):
         raise ValueError(f"body slope exceeds the Mach angle at Mach {mach:.2f} (linear theory invalid)")

@@ -708,3 +708,36 @@ def test_a_conical_noses_term_is_the_cones_closed_form_up_to_its_mach_angle(miss
         assert terms["nose"][1] == pytest.approx(2.0 / 3.0 * nose["length_m"], rel=1e-3), (b, m)    # load as x
         xs, dcn = g.body_distribution(m)
         assert sum(cn for cn, _ in terms.values()) == pytest.approx(float(np.trapezoid(dcn, xs)), rel=1e-9)
+
+
+
+@pytest.mark.parametrize("calibres", [3.1, 3.5, 3.8, 5.2])
+def test_a_tangent_ogive_keeps_linear_theory_behind_a_tip_steeper_than_its_mach_angle(mission, calibres):
+    """A tangent ogive's tip is its steepest point: from the Mach number at which the tip's half-angle reaches the
+    Mach angle (beta tan(delta_tip) = 1: Mach 3.87 for a 3.8-calibre ogive, delta_tip = 15.0 deg; 5.25 for 5.2
+    calibres, 11.0 deg) a short stretch behind the tip lies outside its own Mach cone. Nothing in the flow changes
+    there (the tip's shock stays attached), so the normal force and its CP are continuous across it: the stretch
+    keeps its slender-body lift and linear theory holds behind it, the cylinder's carried-over lift (the 'body'
+    term) included. Before, the ogive's tip radius came out as a rounding error of either sign (its two terms
+    cancelling); where negative (-2e-16 m at 3.1 and 3.8 calibres of this body) the tip's Mach foot lay ahead of
+    the axis and, just past the switch, the whole body fell back to slender-body theory: C_N,alpha 10 and 12 %
+    down, the CP 0.65 calibre aft, the cylinder's term gone."""
+    import numpy as np
+    from rocket_core.config_tools import with_sections
+    cfg, mm = mission
+    d = cfg.vehicle.body.diameter_m
+    v = cfg.vehicle.model_dump()
+    length, radius = calibres * d, 0.5 * d
+    nose = {**v["nose"], "shape": "tangent_ogive", "length_m": length}
+    body = {**v["body"], "length_m": v["body"]["length_m"] + v["nose"]["length_m"] - length}    # same tail
+    g = Generator.from_config(with_sections(cfg, vehicle={"nose": nose, "body": body}), mm)
+    assert g.out.r(0.0) == 0.0 and g.out.r(length) == pytest.approx(radius, rel=1e-12)
+    rho = (radius ** 2 + length ** 2) / (2.0 * radius)
+    switch = math.sqrt(1.0 + ((rho - radius) / length) ** 2)       # dr/dx at the tip: L / (rho - R)
+    machs = switch * np.linspace(0.995, 1.02, 101)                 # steps of 0.025 % across the switch
+    cn, cp = np.array([g.normal(m, 0.01) for m in machs]).T
+    assert np.abs(np.diff(cn) / cn[:-1]).max() < 1e-3               # measured 2e-4
+    assert np.abs(np.diff(cp)).max() < 0.01 * d                     # 0.003 calibre
+    for m in (switch * 1.01, switch * 1.2):
+        terms = {name: c for name, c, _ in g._body_components(m)}
+        assert terms["body"] > 0.1, m                       # linear theory's carry-over onto the cylinder

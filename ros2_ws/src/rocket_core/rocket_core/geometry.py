@@ -19,7 +19,13 @@ def nose_radius(shape: str, x, length: float, radius: float):
         return radius / math.sqrt(math.pi) * np.sqrt(np.maximum(theta - 0.5 * np.sin(2.0 * theta), 0.0))
     if shape == "tangent_ogive":
         rho = (radius * radius + length * length) / (2.0 * radius)
-        return np.sqrt(np.maximum(rho * rho - (length - x) ** 2, 0.0)) + radius - rho
+        c = rho - radius                   # the arc's centre below the axis; rho^2 - (L - x)^2 = c^2 + x (2 L - x)
+        if c > 0.0:
+            # sqrt(rho^2 - (L - x)^2) - c without the cancellation at the tip, where the difference came out as
+            # +-4e-16 m instead of 0 (a tip ahead of its own Mach foot for rocket_aero.supersonic._collocation)
+            w = x * (2.0 * length - x)
+            return w / (np.sqrt(c * c + w) + c)
+        return np.maximum(np.sqrt(np.maximum(rho * rho - (length - x) ** 2, 0.0)) - c, 0.0)
     if shape == "conical":
         return radius * x / length
     raise ValueError(f"unknown nose shape {shape!r}; accepted: von_karman, tangent_ogive, conical")

@@ -1,0 +1,40 @@
+"""The outline's nose shapes against their defining geometry."""
+import math
+
+import numpy as np
+import pytest
+
+from rocket_core.geometry import nose_radius
+
+FINENESS = np.round(np.arange(0.6, 8.0, 0.1), 1)        # nose length over the body's diameter, 0.6 to 7.9
+
+
+@pytest.mark.parametrize("shape", ["von_karman", "tangent_ogive", "conical"])
+def test_every_nose_starts_at_a_point_and_meets_the_body(shape):
+    """A pointed nose has radius 0 at its tip, exactly, and the body's at its base, and it widens monotonically
+    between (no negative radius anywhere). Before 2026-12-24 the tangent ogive's tip radius was the difference
+    of two terms that cancel there, a rounding error of either sign (-2e-16 m at 3.1 and 3.8 calibres of a
+    0.131 m body), and a negative tip put its Mach foot ahead of the axis for the supersonic body theory."""
+    for radius in (0.0655, 0.05, 0.2):
+        for fineness in FINENESS:
+            length = fineness * 2.0 * radius
+            x = np.linspace(0.0, length, 2001)
+            r = nose_radius(shape, x, length, radius)
+            assert r[0] == 0.0, (radius, fineness)
+            assert r[-1] == pytest.approx(radius, rel=1e-12), (radius, fineness)
+            assert np.all(np.diff(r) >= 0.0), (radius, fineness)
+
+
+def test_the_tangent_ogive_is_its_circular_arc():
+    """The tangent ogive is an arc of radius rho = (R^2 + L^2) / (2 R), tangent to the body at the base, through
+    the tip: every point lies at rho from the arc's centre, (L, R - rho), and its slope at the tip is L / (rho - R)."""
+    for radius, fineness in ((0.0655, 3.1), (0.0655, 5.2), (0.1, 1.5), (0.05, 7.0)):
+        length = fineness * 2.0 * radius
+        rho = (radius ** 2 + length ** 2) / (2.0 * radius)
+        x = np.linspace(0.0, length, 501)
+        r = nose_radius("tangent_ogive", x, length, radius)
+        assert np.hypot(x - length, r - (radius - rho)) == pytest.approx(np.full_like(x, rho), rel=1e-12)
+        h = 1e-7 * length
+        slope = float(nose_radius("tangent_ogive", h, length, radius)) / h
+        assert slope == pytest.approx(length / (rho - radius), rel=1e-5)
+        assert math.isclose(float(nose_radius("tangent_ogive", length, length, radius)), radius, rel_tol=1e-12)
