@@ -60,18 +60,17 @@ def test_every_listed_miss_still_misses(points):
         assert any(q in p.misses() for p in inside), f"{cfg} Mach {lo}-{hi} {q} ({key}) meets its bar now"
 
 
-def test_the_supersonic_points_from_mach_2_3_meet_the_bars_on_the_wind_tunnel_models(points):
-    """Where linear theory holds (Mach 2.96 to 4.63, both Arcas models) the slope is within 8 % at every point and
-    the CP within the bar, 0.3 calibre, give or take the CP's own reading (+-0.3 % of the length): the long model at
-    Mach 2.96 is 0.305 ahead (listed, E)."""
-    data = v.load(DATA, "arcas.yaml")
-    reading = {(c["id"], m): u / 100.0 * c["length_in"] / data["geometry"]["diameter_in"]
-               for c in data["configurations"] for m, (_, u) in c["cp"].items()}
+def test_the_supersonic_points_from_mach_2_9_follow_the_wind_tunnel_models(points):
+    """From Mach 2.96 to 4.63 on both Arcas models (the nose as the report tabulates it) the slope is within 8 % at
+    every point (measured -3 to +2 %); the CP is within half the bar at Mach 2.96 (measured -0.09 and -0.06) and
+    0.2 to 0.5 calibre aft at 3.96 and 4.63 (measured 0.25 to 0.45; listed G where past the bar: the body
+    alone's CP aft). With the von Karman stand-in for the nose (until 2026-12-24) the CP was within 0.3 give or
+    take its reading at all six, the long model's at 2.96 0.305 ahead: the blunt tip kept slender-body lift."""
     far = [p for p in points if p.config.startswith("arcas") and p.mach >= 2.9]
     assert len(far) == 6
     assert all(abs(p.cn_alpha_error) < 0.08 for p in far)
-    assert all(abs(p.cp_error_cal) < 0.3 + reading[p.config, p.mach] for p in far)
-    assert sum(abs(p.cp_error_cal) < 0.3 for p in far) >= 5
+    assert all(abs(p.cp_error_cal) < 0.15 for p in far if p.mach < 3.0)
+    assert all(0.2 < p.cp_error_cal < 0.5 for p in far if p.mach > 3.0)
 
 
 def test_the_basic_finner_cp_is_within_the_bar_at_every_mach_number(points):
@@ -85,21 +84,21 @@ def test_the_basic_finner_cp_is_within_the_bar_at_every_mach_number(points):
 
 
 def test_the_body_alone_follows_the_fins_off_measurements_from_mach_1_8():
-    """The Arcas models with the fins off: from Mach 1.8 up the twin's body (linear theory along nose, cylinder and
-    15 deg boattail) is within 0.3 /rad of the measured slope (of 2.6 to 4.6) while linear theory holds for the
-    boattail; where it is steeper than the Mach angle (Mach 3.96 and 4.63) and carries no normal force
-    (Generator.boattail_shadowed) the body is 0.25 to 0.36 /rad high (at most 10 %), its CP right (the split test
-    below). This is what locates the misses in the fins' increment (the table's diagnostic), not in the body. (The
-    body's terms since 2026-12-24 keep the stretch of the distribution across the nose's base, which they dropped:
-    0.03 to 0.04 /rad more, from 0.25 and 0.35 /rad and 9 % before.)"""
+    """The Arcas models with the fins off: from Mach 1.8 up the twin's body (linear theory along the nose as the
+    report tabulates it, the cylinder and the 15 deg boattail) is within 0.25 /rad of the measured slope (of 2.6 to
+    4.6; measured 0.07 to 0.22 high) while linear theory holds for the boattail; where it is steeper than the Mach
+    angle (Mach 3.96 and 4.63) and carries no normal force (Generator.boattail_shadowed) the body is 0 to 0.25 /rad
+    high (measured 0.02 to 0.18, at most 5 %). This is what locates the misses in the fins' increment (the table's
+    diagnostic), not in the body's slope. (With the von Karman stand-in for the nose, until 2026-12-24: 0.13 to
+    0.26 /rad and 0.27 to 0.36, 9 %.)"""
     rows = v.fin_increments(v.load(DATA, "arcas.yaml"))
     far = [r for r in rows if r[1] >= 1.8]
     assert len(far) == 10
     linear = [(data, twin) for _, m, data, twin, _, _ in far if m < 3.86]
     shadow = [(data, twin) for _, m, data, twin, _, _ in far if m >= 3.86]
     assert len(linear) == 6 and len(shadow) == 4
-    assert max(abs(twin - data) for data, twin in linear) < 0.3
-    assert all(0.0 < twin - data < 0.4 and twin / data - 1.0 < 0.1 for data, twin in shadow)
+    assert max(abs(twin - data) for data, twin in linear) < 0.25
+    assert all(0.0 < twin - data < 0.25 and twin / data - 1.0 < 0.05 for data, twin in shadow)
 
 
 def test_the_fins_increment_in_the_boattails_stream_follows_the_measured_from_mach_1_5():
@@ -149,18 +148,20 @@ def test_the_fins_off_moment_is_read_about_the_reports_moment_centres_and_moves_
 
 
 def test_the_fins_off_moment_puts_the_supersonic_cp_offset_in_the_body():
-    """Split by the fins-off moment, from Mach 1.8 to 4.63 on both models: while linear theory holds for the boattail
-    (to Mach 2.96) the twin's body alone has its CP 0.5 to 1.3 calibres ahead of the measured at every point (the
-    reading moves it by about 0.1: C_m to +-0.02); at Mach 3.96 and 4.63, with the boattail in the shadow
-    (Generator.boattail_shadowed), within 0.2. The fins' increment's CP is within 0.8 calibre either side, about
-    its reading (the increment's CP carries the fins-on CP's and both slopes' reading errors over the fins' share).
-    So the systematic offset left is in the body from Mach 1.8 to 2.96 (at Mach 1.5, the short model, it is not:
-    -0.05). Fails when either part's model changes: the note in docs/validation/README.md goes with it."""
+    """Split by the fins-off moment, from Mach 1.8 to 4.63 on both models (the nose as the report tabulates it):
+    while linear theory holds for the boattail (to Mach 2.96) the twin's body alone has its CP 0.3 to 1.1 calibres
+    ahead of the measured at every point (measured 0.35 to 1.04; the reading moves it by about 0.1: C_m to
+    +-0.02); at Mach 3.96 and 4.63, with the boattail in the shadow (Generator.boattail_shadowed), 0.2 to 0.55 aft
+    (measured 0.32 to 0.47). The fins' increment's CP is within 0.8 calibre either side, about its reading (the
+    increment's CP carries the fins-on CP's and both slopes' reading errors over the fins' share). So the offsets
+    left are in the body, its sign turning with the boattail's shadow. With the von Karman stand-in for the nose
+    (until 2026-12-24) they were 0.56 to 1.23 ahead and within 0.07. Fails when either part's model changes: the
+    note in docs/validation/README.md goes with it."""
     rows = [r for r in v.body_and_fins(v.load(DATA, "arcas.yaml")) if r.mach >= 1.8]
     assert len(rows) == 10
     for r in rows:
         if r.mach < 3.86:        # linear theory along the whole body
-            assert -1.3 < r.body_cp_twin - r.body_cp < -0.5, r
+            assert -1.1 < r.body_cp_twin - r.body_cp < -0.3, r
         else:                    # the boattail in the shadow: without it the CP was 1.0 to 1.3 calibres ahead
-            assert abs(r.body_cp_twin - r.body_cp) < 0.2, r
+            assert 0.2 < r.body_cp_twin - r.body_cp < 0.55, r
         assert abs(r.fins_cp_twin - r.fins_cp) < 0.8, r

@@ -133,6 +133,45 @@ def test_a_fin_section_the_generator_cannot_represent_is_refused_naming_what_is_
     assert expect in refuse(d, default_config_path)
 
 
+_L, _R = 0.695, 0.0655                      # the default mission's nose length and body radius [m]
+
+
+@pytest.mark.parametrize("nose, expect", [
+    ({"shape": "profile"}, "nose.shape = 'profile' needs nose.profile"),
+    ({"shape": "conical", "profile": {"stations_m": [0, _L], "radii_m": [0, _R]}},
+     "nose.profile is given with nose.shape = 'conical': accepted with shape 'profile' only"),
+    ({"shape": "profile", "profile": {"stations_m": [0, 0.3, _L], "radii_m": [0, _R]}},
+     "profile.stations_m has 3 values and profile.radii_m 2: accepted one radius per station"),
+    ({"shape": "profile", "profile": {"stations_m": [0.01, 0.3, _L], "radii_m": [0, 0.03, _R]}},
+     "profile.stations_m[0] = 0.01: accepted 0 (the tip)"),
+    ({"shape": "profile", "profile": {"stations_m": [0, 0.3, 0.3, _L], "radii_m": [0, 0.03, 0.04, _R]}},
+     "accepted strictly increasing stations"),
+    ({"shape": "profile", "profile": {"stations_m": [0, 0.3, _L], "radii_m": [0.005, 0.03, _R]}},
+     "profile.radii_m[0] = 0.005: accepted 0 (a pointed tip)"),
+    ({"shape": "profile", "profile": {"stations_m": [0, 0.3, 0.5, _L], "radii_m": [0, 0.05, 0.04, _R]}},
+     "accepted radii that never decrease from the tip to the base"),
+    ({"shape": "profile", "profile": {"stations_m": [0, 0.3, 0.6], "radii_m": [0, 0.03, _R]}},
+     "nose.profile.stations_m ends at 0.6 m: accepted the nose's length_m = 0.695 m"),
+    ({"shape": "profile", "profile": {"stations_m": [0, 0.3, _L], "radii_m": [0, 0.03, 0.06]}},
+     "nose.profile.radii_m ends at 0.06 m: accepted the body's radius, 0.0655 m"),
+    ({"shape": "ogive"}, "vehicle.nose.shape = 'ogive': Input should be 'von_karman', 'tangent_ogive', 'conical' or "
+                         "'profile'"),
+])
+def test_a_nose_profile_that_is_not_a_pointed_nose_meeting_the_body_is_refused(default_config_path, nose, expect):
+    d = base(default_config_path)
+    assert d["vehicle"]["nose"]["length_m"] == _L and d["vehicle"]["body"]["diameter_m"] == 2 * _R
+    d["vehicle"]["nose"].update(nose)
+    assert expect in refuse(d, default_config_path)
+
+
+def test_a_nose_profile_meeting_the_body_is_accepted(default_config_path):
+    d = base(default_config_path)
+    d["vehicle"]["nose"].update(shape="profile", profile={"stations_m": [0, 0.2, 0.45, _L],
+                                                          "radii_m": [0, 0.03, 0.055, _R]})
+    cfg = config_from_dict(d, "t", str(default_config_path.parent))
+    assert cfg.vehicle.nose.profile.radii_m[-1] == _R
+
+
 def test_the_run_domain_comes_from_the_option_then_ros_domain_id_and_bad_values_are_refused():
     from rocket_bringup.launcher import resolve_domain
     assert resolve_domain(7, {"ROS_DOMAIN_ID": "42"}) == (7, "from --domain-id")

@@ -72,8 +72,8 @@ def cone_pressure_cd(m, half_angle):
 
 
 def nose_pressure_cd(m, fineness, shape="von_karman"):
-    """Nose pressure drag (on the base area): a cone's (cone_pressure_cd) for a conical nose; otherwise the von
-    Karman nose's, TR-R-100 data scaled to the fineness."""
+    """Nose pressure drag (on the base area): a cone's (cone_pressure_cd) for a conical nose; otherwise (an ogive,
+    a profile) the von Karman nose's, TR-R-100 data scaled to the fineness."""
     if shape == "conical":
         return cone_pressure_cd(m, math.atan(0.5 / fineness))
     if m <= _VK_MACH[0]:

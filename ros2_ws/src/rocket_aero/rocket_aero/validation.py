@@ -23,7 +23,7 @@ import numpy as np
 import yaml
 
 from rocket_core.config import AeroCfg
-from rocket_core.config_vehicle import BodyCfg, BoattailCfg, FinsCfg, NoseCfg, RailButtonsCfg
+from rocket_core.config_vehicle import BodyCfg, BoattailCfg, FinsCfg, NoseCfg, NoseProfileCfg, RailButtonsCfg
 
 from .drag import base_cd
 from .generator import FIN_TERMS, Generator
@@ -84,12 +84,6 @@ def basic_finner(data) -> Airframe:
         rail_buttons=RailButtonsCfg(count=0))
 
 
-# the Arcas nose is a tabulated ogive; of the schema's shapes the von Karman ogive is nearest in volume (0.50
-# against the table's 0.44 of pi R^2 L, which moves the nose's slender-body CP by 0.25 calibre, the whole
-# vehicle's by about 0.04)
-ARCAS_NOSE = "von_karman"
-
-
 def arcas(data, config) -> Airframe:
     g = data["geometry"]
     d = g["diameter_in"] * IN
@@ -99,7 +93,10 @@ def arcas(data, config) -> Airframe:
     bt = g["boattail"]
     base = config["length_in"] * IN
     return Airframe(
-        nose=NoseCfg(length_m=nose_len, shape=ARCAS_NOSE, material="model"),
+        # the nose as tabulated in the report (TN D-4014 Fig. 1(a)), the monotone cubic through its stations
+        nose=NoseCfg(length_m=nose_len, shape="profile", material="model",
+                     profile=NoseProfileCfg(stations_m=[a * IN for a in g["nose"]["stations_in"]],
+                                            radii_m=[b * IN for b in g["nose"]["radius_in"]])),
         body=BodyCfg(diameter_m=d, length_m=body_len, wall_thickness_m=0.1 * d, material="model"),
         # the boattail to its 15 deg cone's end; the 0.053 in lip behind it is left out
         boattail=BoattailCfg(length_m=bt["length_in"] * IN, aft_diameter_m=bt["aft_diameter_in"] * IN,
@@ -165,8 +162,8 @@ KNOWN_MISSES = [
     ("arcas_short", 0.0, 0.95, "cp", "A"), ("arcas_long", 0.0, 0.95, "cp", "A"),
     ("arcas_long", 0.95, 1.25, "cp", "F"),
     ("arcas_short", 0.95, 1.05, "cp", "B"),
-    ("arcas_short", 1.4, 1.6, "cp", "C"), ("arcas_long", 1.1, 1.3, "cn_alpha", "D"),
-    ("arcas_long", 2.9, 3.0, "cp", "E"),
+    ("arcas_short", 1.4, 1.9, "cp", "C"), ("arcas_long", 1.1, 1.3, "cn_alpha", "D"),
+    ("arcas_short", 4.5, 4.7, "cp", "G"), ("arcas_long", 3.9, 4.7, "cp", "G"),
 ]
 NOTES = {
     "A": "subsonic fins too strong (and the CP aft): the slender-body carry-over K_B(W) = (1 + tau)^2 - K_W(B) "
@@ -181,16 +178,21 @@ NOTES = {
          "high on both, their slope bridged through the leading edge's transonic band (to Mach 1.37) where the "
          "measured stays nearly flat from Mach 1.0 to 1.5; the boattail's stream, bridged too (its 15 deg turn "
          "transonic to Mach 1.51), takes 4 % off",
-    "C": "Mach 1.5, short model: the CP 0.53 calibre aft. The fins' increment is 7 % high there (18 % before the "
-         "boattail's expanded stream was modelled, rocket_aero.generator.Generator.local_flow) and its CP 0.56 "
-         "calibre aft of the measured (the fins-off moment's split); at Mach 1.8 the same fins' increment is within "
-         "1 %. Mach 1.5 lies just past the leading edge's transonic band (to Mach 1.37), where linear theory begins",
-    "E": "Mach 2.96, long model: the CP 0.305 calibre ahead, at the bar (0.3) within the CP's reading (+-0.3 % of "
-         "the length, 0.07 calibre). The body alone's CP is 1.0 calibre ahead of the measured there (the fins-off "
-         "moment's split: the systematic offset of the linear body theory from Mach 1.8 to 2.96, not resolved). "
-         "Until 2026-12-24 the body's terms dropped the stretch of the normal-force distribution between the "
-         "stations either side of the nose's base and the boattail's shoulder (0.6 % of the body's lift here), "
-         "which left this point at -0.245",
+    "C": "Mach 1.5 and 1.8, short model: the CP 0.57 and 0.32 calibre aft. The fins' increment is 7 % high at 1.5 "
+         "(18 % before the boattail's expanded stream was modelled, rocket_aero.generator.Generator.local_flow) and its "
+         "CP 0.56 and 0.36 calibre aft of the measured (the fins-off moment's split); at Mach 1.8 the same fins' "
+         "increment's slope is within 1 %. Mach 1.5 lies just past the leading edge's transonic band (to Mach 1.37), "
+         "where linear theory begins. With the von Karman stand-in for the nose (until 2026-12-24) 1.8 was inside, "
+         "+0.24",
+    "G": "Mach 3.96 and 4.63 (the short model at 4.63, the long at both): the CP 0.34 to 0.45 calibre aft, the slope "
+         "within 2 %. The body alone's CP is 0.32 to 0.47 calibre aft of the measured (the fins-off moment's split), "
+         "its slope within 0.2 /rad: the twin puts too little of the body's lift forward, with the boattail in the "
+         "shadow (no normal force, Generator.boattail_shadowed) and the nose's sharp tip (10 to 11 deg, b = beta "
+         "tan(delta) 0.67 to 0.90 there), where linear theory's cone lift falls from slender-body theory's 2 "
+         "towards 1 as b nears 1 (1.15 at b = 0.8; an 11.5 deg sphere-cone measured 1.4 to 1.6 at Mach 3.95 to "
+         "4.63, NASA TN D-4865); not resolved. Until 2026-12-24 the nose was a von Karman ogive (the schema had no "
+         "measured profile), whose blunt tip keeps slender-body lift: within 0.1 calibre there then, the long "
+         "model's CP at 2.96 0.305 ahead (now -0.06)",
 }
 
 

@@ -741,3 +741,41 @@ def test_a_tangent_ogive_keeps_linear_theory_behind_a_tip_steeper_than_its_mach_
     for m in (switch * 1.01, switch * 1.2):
         terms = {name: c for name, c, _ in g._body_components(m)}
         assert terms["body"] > 0.1, m                       # linear theory's carry-over onto the cylinder
+
+
+def test_a_profile_nose_is_flown_as_the_shape_it_samples(mission):
+    """shape 'profile' (a nose given by its radius at stations from the tip): the generator and the mass model see
+    the outline it gives. A cone's two points give the conical nose: every normal-force term and the vehicle's mass
+    and CG the same to rounding (its pressure drag is the ogives', not the cone's: drag.nose_pressure_cd). 41 points
+    of the von Karman nose give its slender-body CP (the nose's volume) and its linear-theory terms above Mach 1
+    within 0.3 %."""
+    import numpy as np
+    from rocket_core.config_tools import with_sections
+    from rocket_core.geometry import nose_radius
+    from rocket_dynamics.mass import MassModel
+    cfg, _ = mission
+    v = cfg.vehicle.model_dump()
+    length, radius = v["nose"]["length_m"], 0.5 * v["body"]["diameter_m"]
+
+    def flown(nose):
+        c = with_sections(cfg, vehicle={"nose": {**v["nose"], **nose}})
+        mm = MassModel.from_config(c)
+        return Generator.from_config(c, mm), mm
+
+    x = np.linspace(0.0, length, 41)
+    for shape, points in (("conical", (x[[0, -1]], [0.0, radius])),
+                          ("von_karman", (x, nose_radius("von_karman", x, length, radius)))):
+        g_shape, mm_shape = flown({"shape": shape})
+        profile = {"stations_m": [float(a) for a in points[0]], "radii_m": [float(b) for b in points[1]]}
+        g_profile, mm_profile = flown({"shape": "profile", "profile": profile})
+        tol = 1e-8 if shape == "conical" else 3e-3
+        for m in (0.5, 1.5, 2.5):
+            for (name, cn, xcp), (name_p, cn_p, xcp_p) in zip(g_shape.components(m), g_profile.components(m)):
+                assert name == name_p
+                assert cn_p == pytest.approx(cn, rel=tol, abs=tol), (shape, m, name)       # per radian
+                assert cn_p * xcp_p == pytest.approx(cn * xcp, rel=tol, abs=tol * length), (shape, m, name)
+            (cn, xcp), (cn_p, xcp_p) = g_shape.normal(m, 0.02), g_profile.normal(m, 0.02)
+            assert cn_p == pytest.approx(cn, rel=tol) and xcp_p == pytest.approx(xcp, rel=tol), (shape, m)
+        if shape == "conical":
+            a, b = mm_shape.at(0.0), mm_profile.at(0.0)
+            assert b.mass == pytest.approx(a.mass, rel=1e-9) and b.x_cg == pytest.approx(a.x_cg, rel=1e-9)

@@ -50,7 +50,8 @@ vehicle:
     al_6061_t6: {density_kgpm3: 2700.0, youngs_modulus_pa: 6.89e+10, poisson_ratio: 0.33}
   nose:
     length_m: 0.695              # Table 4
-    shape: von_karman            # ASSUMED: the nose shape is not given
+    shape: von_karman            # ASSUMED: the nose shape is not given (also: tangent_ogive, conical, or
+                                 # profile with profile: {stations_m: [0, ...], radii_m: [0, ...]} from the tip)
     material: s_glass
   body:
     diameter_m: 0.131            # Table 4

@@ -15,10 +15,47 @@ class MaterialCfg(_Strict):
     poisson_ratio: float = Field(ge=0, lt=0.5)
 
 
+class NoseProfileCfg(_Strict):
+    """A measured or drawn nose: its outer radius at stations from the tip, joined by a monotone cubic."""
+    stations_m: List[float] = Field(min_length=2, description="from the tip: 0 first, the nose's length last")
+    radii_m: List[float] = Field(min_length=2, description="outer radius at each station: 0 at the tip")
+
+    @model_validator(mode="after")
+    def _shape(self):
+        x, r = self.stations_m, self.radii_m
+        if len(x) != len(r):
+            raise ValueError(f"profile.stations_m has {len(x)} values and profile.radii_m {len(r)}: accepted one "
+                             "radius per station")
+        if x[0] != 0.0:
+            raise ValueError(f"profile.stations_m[0] = {x[0]}: accepted 0 (the tip)")
+        if any(b <= a for a, b in zip(x, x[1:])):
+            raise ValueError(f"profile.stations_m = {x}: accepted strictly increasing stations")
+        if r[0] != 0.0:
+            raise ValueError(f"profile.radii_m[0] = {r[0]}: accepted 0 (a pointed tip)")
+        if any(b < a for a, b in zip(r, r[1:])):
+            raise ValueError(f"profile.radii_m = {r}: accepted radii that never decrease from the tip to the base")
+        return self
+
+
 class NoseCfg(_Strict):
     length_m: float = Field(gt=0, le=20)
-    shape: Literal["von_karman", "tangent_ogive", "conical"] = "von_karman"
+    shape: Literal["von_karman", "tangent_ogive", "conical", "profile"] = "von_karman"
     material: str
+    profile: Optional[NoseProfileCfg] = Field(None, description="shape: profile only; its last station at length_m")
+
+    @model_validator(mode="after")
+    def _profile(self):
+        if self.shape == "profile":
+            if self.profile is None:
+                raise ValueError("nose.shape = 'profile' needs nose.profile (stations_m and radii_m from the tip)")
+            last = self.profile.stations_m[-1]
+            if abs(last - self.length_m) > 1e-6 * self.length_m:
+                raise ValueError(f"nose.profile.stations_m ends at {last} m: accepted the nose's length_m = "
+                                 f"{self.length_m} m")
+        elif self.profile is not None:
+            raise ValueError(f"nose.profile is given with nose.shape = {self.shape!r}: accepted with shape 'profile' "
+                             "only")
+        return self
 
 
 class BodyCfg(_Strict):
@@ -199,6 +236,11 @@ class VehicleCfg(_Strict):
             raise ValueError(
                 f"fins.root_leading_edge_from_nose_m + root_chord_m = {f.root_leading_edge_from_nose_m + f.root_chord_m:.4f} m "
                 f"runs past the aft end at {length:.4f} m")
+        if self.nose.profile is not None:
+            base = self.nose.profile.radii_m[-1]
+            if abs(base - 0.5 * self.body.diameter_m) > 1e-3 * self.body.diameter_m:
+                raise ValueError(f"nose.profile.radii_m ends at {base} m: accepted the body's radius, "
+                                 f"{0.5 * self.body.diameter_m} m (within 0.1 % of the diameter)")
         if self.boattail.aft_diameter_m > self.body.diameter_m:
             raise ValueError(f"boattail.aft_diameter_m = {self.boattail.aft_diameter_m} m exceeds body.diameter_m = "
                              f"{self.body.diameter_m} m (a boattail narrows)")

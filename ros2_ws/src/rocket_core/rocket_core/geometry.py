@@ -7,13 +7,31 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
+from scipy.interpolate import PchipInterpolator
 
 
-def nose_radius(shape: str, x, length: float, radius: float):
-    """Radius [m] of a nose of the given shape at axial stations x in [0, length]."""
+@lru_cache(maxsize=64)
+def _profile_curve(stations: tuple, radii: tuple, length: float, radius: float):
+    """The monotone cubic (Fritsch-Carlson, scipy's PCHIP) through a nose's profile, its stations scaled to end at
+    the nose's length and its radii at the body's (the config allows 1e-6 and 0.1 % of the diameter): no overshoot
+    between the points, so a profile that never narrows gives a nose that never narrows, and three or more points
+    on a line give that line (a cone's two points, its cone)."""
+    x = np.asarray(stations, dtype=float) * (length / stations[-1])
+    r = np.asarray(radii, dtype=float) * (radius / radii[-1])
+    return PchipInterpolator(x, r, extrapolate=False)
+
+
+def nose_radius(shape: str, x, length: float, radius: float, profile: tuple = ()):
+    """Radius [m] of a nose of the given shape at axial stations x in [0, length]; ``profile``: the (stations [m],
+    radii [m]) of shape 'profile'."""
     x = np.clip(np.asarray(x, dtype=float), 0.0, length)
+    if shape == "profile":
+        if not profile:
+            raise ValueError("nose shape 'profile' needs its (stations, radii)")
+        return _profile_curve(tuple(profile[0]), tuple(profile[1]), length, radius)(x)
     if shape == "von_karman":          # Haack series, C = 0
         theta = np.arccos(1.0 - 2.0 * x / length)
         return radius / math.sqrt(math.pi) * np.sqrt(np.maximum(theta - 0.5 * np.sin(2.0 * theta), 0.0))
@@ -28,7 +46,7 @@ def nose_radius(shape: str, x, length: float, radius: float):
         return np.maximum(np.sqrt(np.maximum(rho * rho - (length - x) ** 2, 0.0)) - c, 0.0)
     if shape == "conical":
         return radius * x / length
-    raise ValueError(f"unknown nose shape {shape!r}; accepted: von_karman, tangent_ogive, conical")
+    raise ValueError(f"unknown nose shape {shape!r}; accepted: von_karman, tangent_ogive, conical, profile")
 
 
 @dataclass(frozen=True)
@@ -41,11 +59,14 @@ class Outline:
     boattail_length: float
     radius: float
     aft_radius: float
+    nose_profile: tuple = ()          # shape 'profile': ((stations [m]), (radii [m])) from the tip
 
     @classmethod
     def from_vehicle(cls, v) -> "Outline":
+        p = v.nose.profile
         return cls(v.nose.shape, v.nose.length_m, v.body.length_m, v.boattail.length_m,
-                   0.5 * v.body.diameter_m, 0.5 * v.boattail.aft_diameter_m)
+                   0.5 * v.body.diameter_m, 0.5 * v.boattail.aft_diameter_m,
+                   (tuple(p.stations_m), tuple(p.radii_m)) if p is not None else ())
 
     @property
     def length(self) -> float:
@@ -54,7 +75,8 @@ class Outline:
     def r(self, x):
         """Outer radius at stations x [m]."""
         x = np.asarray(x, dtype=float)
-        out = np.where(x < self.nose_length, nose_radius(self.nose_shape, x, self.nose_length, self.radius), self.radius)
+        nose = nose_radius(self.nose_shape, x, self.nose_length, self.radius, self.nose_profile)
+        out = np.where(x < self.nose_length, nose, self.radius)
         xb = self.nose_length + self.body_length
         if self.boattail_length > 0:
             frac = np.clip((x - xb) / self.boattail_length, 0.0, 1.0)

@@ -38,3 +38,26 @@ def test_the_tangent_ogive_is_its_circular_arc():
         slope = float(nose_radius("tangent_ogive", h, length, radius)) / h
         assert slope == pytest.approx(length / (rho - radius), rel=1e-5)
         assert math.isclose(float(nose_radius("tangent_ogive", length, length, radius)), radius, rel_tol=1e-12)
+
+
+def test_a_profile_nose_is_the_monotone_cubic_through_its_points():
+    """shape 'profile': a measured nose, its radius at stations from the tip, joined by a monotone cubic
+    (Fritsch and Carlson): it passes through every point, never narrows between points that never narrow, and
+    points on a straight line give that line, so a cone's two points give the conical nose exactly."""
+    length, radius = 0.695, 0.0655
+    x = np.linspace(0.0, length, 4001)
+    cone = nose_radius("profile", x, length, radius, ((0.0, length), (0.0, radius)))
+    assert cone == pytest.approx(nose_radius("conical", x, length, radius), rel=1e-12, abs=1e-15)
+    # NASA's Arcas nose as tabulated (TN D-4014 Fig. 1(a), inches: not any of the closed-form shapes)
+    stations = np.array([0, 2.375, 3.375, 4.375, 5.375, 6.375, 7.375, 8.375, 9.375]) * 0.0254
+    radii = np.array([0, 0.414, 0.554, 0.688, 0.804, 0.908, 0.988, 1.062, 1.125]) * 0.0254
+    length, radius = stations[-1], radii[-1]
+    profile = (tuple(stations), tuple(radii))
+    assert nose_radius("profile", stations, length, radius, profile) == pytest.approx(radii, abs=1e-15)
+    x = np.linspace(0.0, length, 4001)
+    r = nose_radius("profile", x, length, radius, profile)
+    assert r[0] == 0.0 and r[-1] == pytest.approx(radius, rel=1e-12) and np.all(np.diff(r) >= 0.0)
+    volume = float(np.trapezoid(np.pi * r ** 2, x)) / (np.pi * radius ** 2 * length)
+    assert volume == pytest.approx(0.44, abs=0.01)                 # the data file's 0.44 of pi R^2 L
+    with pytest.raises(ValueError, match="needs its"):
+        nose_radius("profile", x, length, radius)
