@@ -87,6 +87,24 @@ def base_markdown(rows) -> str:
     return "\n".join(lines) + "\n"
 
 
+def bodies_markdown(points) -> str:
+    afters = sorted({p.afterbody for p in points})
+    lines = ["", "Diagnostic, not in the bars: cone-cylinders and tangent-ogive-cylinders alone (NACA TN 3527, Tables I and",
+             "II, Mach 3.00 to 6.28, the slopes and CPs at alpha = 0): the twin's body terms (linear theory) against the",
+             "measured, its C_N,alpha error [%] and CP error [calibres] at each afterbody length [calibres]. '(sb)': the",
+             "nose steeper than its Mach cone, slender-body terms instead.", "",
+             "| nose | fineness | Mach | " + " | ".join(f"afterbody {a:g}" for a in afters) + " |",
+             "| --- | --- | --- | " + " | ".join("---" for _ in afters) + " |"]
+    keys = list(dict.fromkeys((p.nose, p.fineness, p.mach) for p in points))
+    for nose, f, m in keys:
+        row = {p.afterbody: p for p in points if (p.nose, p.fineness, p.mach) == (nose, f, m)}
+        cells = [f"{100 * (row[a].cn_alpha_twin / row[a].cn_alpha_data - 1):+.0f} %, "
+                 f"{row[a].cp_twin_cal - row[a].cp_data_cal:+.2f}{'' if row[a].linear_theory else ' (sb)'}"
+                 for a in afters]
+        lines.append(f"| {nose} | {f:g} | {m:.2f} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def figure(table, path):
     configs = list(dict.fromkeys(r["config"] for r in table))
     quantities = (("cn_alpha", "C_N,alpha [1/rad]", "cn_alpha_data", "cn_alpha_twin"),
@@ -122,6 +140,7 @@ def main():
     inc = v.fin_increments(v.load(DATA, "arcas.yaml"))
     budget = v.base_budget(v.load(DATA, "basic_finner.yaml"))
     split = v.body_and_fins(v.load(DATA, "arcas.yaml"))
+    bodies = v.body_alone_points(v.load(DATA, "tn3527_bodies.yaml"))
     (DATA / "results.json").write_text(json.dumps(dict(
         command="python bench/aero_validation.py", bars=dict(cn_alpha="15 % (25 % for 0.9 <= M < 1.3)",
                                                             cp="0.3 calibres", ca="20 %"),
@@ -129,8 +148,10 @@ def main():
         fin_increments=[dict(config=c, mach=m, body_data=b, body_twin=bt, fins_data=f, fins_twin=ft)
                         for c, m, b, bt, f, ft in inc],
         base_budget=[dict(mach=m, implied_cp_base=cp, vacuum=vac, twin=tw) for m, cp, vac, tw in budget],
-        body_and_fins=[dataclasses.asdict(r) for r in split]), indent=1))
-    text = markdown(table) + increments_markdown(inc) + split_markdown(split) + base_markdown(budget)
+        body_and_fins=[dataclasses.asdict(r) for r in split],
+        bodies_alone=[dataclasses.asdict(p) for p in bodies]), indent=1))
+    text = (markdown(table) + increments_markdown(inc) + split_markdown(split) + base_markdown(budget)
+            + bodies_markdown(bodies))
     (DATA / "results.md").write_text(text)
     figure(table, DATA / "validation.png")
     n_miss = sum(1 for r in table if r["misses"])

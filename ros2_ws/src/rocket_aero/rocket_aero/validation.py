@@ -326,6 +326,48 @@ def base_budget(data):
     return out
 
 
+@dataclass
+class BodyPoint:
+    """A body of revolution alone (NACA TN 3527): the measured and the twin's potential-flow slope and CP."""
+    nose: str                   # 'cone' or 'ogive'
+    fineness: float             # the nose's length over the base diameter
+    mach: float
+    afterbody: float            # the cylinder's length [calibres]
+    cn_alpha_data: float
+    cn_alpha_twin: float
+    cp_data_cal: float          # calibres from the vertex
+    cp_twin_cal: float
+    linear_theory: bool         # False where the nose is steeper than its Mach cone (slender-body terms instead)
+
+
+def body_alone_points(data):
+    """The twin's body terms (Generator.components less the fins' terms: linear theory above Mach 1, the
+    intercept at alpha = 0, as the report's) for each tested nose, fineness, Mach number and afterbody."""
+    d = 0.0254                                          # the models' 1 in base diameter
+    shapes = data["geometry"]["noses"]
+    out = []
+    for nose, by_fineness in data["experiment"].items():
+        for fineness, by_mach in by_fineness.items():
+            for m, values in by_mach.items():
+                for after, (cn_data, cp_data) in zip(data["afterbody_calibres"], values):
+                    nose_len = fineness * d
+                    body_len = max(after, 1e-4) * d            # the schema wants a cylinder: 1e-4 calibre at least
+                    airframe = Airframe(
+                        nose=NoseCfg(length_m=nose_len, shape=shapes[nose], material="model"),
+                        body=BodyCfg(diameter_m=d, length_m=body_len, wall_thickness_m=0.1 * d, material="model"),
+                        boattail=BoattailCfg(length_m=0.0, aft_diameter_m=d, material="model"),
+                        fins=_fins(3, 0.1 * d, 0.1 * d, 0.1 * d, 0.0, 0.01 * d, nose_len + body_len - 0.1 * d,
+                                   "flat_plate"),            # not in the body's terms
+                        rail_buttons=RailButtonsCfg(count=0))
+                    gen = _generator(airframe)
+                    terms = [(c, x) for name, c, x in gen.components(m) if name not in FIN_TERMS]
+                    cn = sum(c for c, _ in terms)
+                    out.append(BodyPoint(nose, fineness, m, after, cn_data, cn, cp_data,
+                                         sum(c * x for c, x in terms) / cn / d,
+                                         gen._body_distribution_or_none(m) is not None))
+    return out
+
+
 def all_points(data_dir: Path):
     """Every compared point of the folder's three configurations."""
     return basic_finner_points(load(data_dir, "basic_finner.yaml")) + arcas_points(load(data_dir, "arcas.yaml"))
