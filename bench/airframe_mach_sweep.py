@@ -11,8 +11,9 @@ numbers larger than 1 % in C_N,alpha or 0.05 calibre in the CP that stays a step
 the interval (a steep stretch, such as the fins' rise just past Mach 1, does not), with the switch it lies at where
 it is one of the generator's designed ones (rocket_aero README, 'Limits'):
 
-- 'cone b = 1': a conical nose reaching its Mach angle (beta tan(delta) = 1), where linear theory gives way to
-  slender-body theory (its closed form falls to 1 there, slender-body theory has 2);
+- 'cone b = 1': a conical nose reaching its Mach angle (beta tan(delta) = 1), where linear theory gave way to
+  slender-body theory (its closed form falls to 1 there, slender-body theory has 2); since a conical nose carries
+  the exact cone's normal force (rocket_aero.cone, 2026-12-24) no step is left there;
 - 'boattail shadow': a boattail reaching it (Generator.boattail_shadowed: its term drops to 0).
 
 Anything else is listed as 'other', with the airframe: a step that is not designed (before 2026-12-24 a tangent

@@ -168,30 +168,33 @@ def test_the_fins_off_moment_puts_the_supersonic_cp_offset_in_the_body():
         assert abs(r.fins_cp_twin - r.fins_cp) < 0.8, r
 
 
-def test_the_bodies_alone_show_linear_theorys_two_known_deficits():
+def test_the_bodies_alone_against_the_wind_tunnel():
     """NACA TN 3527's cone- and tangent-ogive-cylinders (fineness 3, 5, 7; afterbodies 0 to 10 calibres; Mach 3.00
-    to 6.28; 120 points, the slopes at alpha = 0): the body theory without fins against wind-tunnel data.
-    Cones alone (conical flow): the twin is linear theory's closed form, its CP right (within 0.19 calibre: 2/3 of
-    the length) but its slope low by more as b = beta tan(delta) grows, 6 % at b = 0.2 to 40 % at 0.83, where
-    the measured stays at 1.82 to 1.97 whatever the Mach number (the second-order shock-expansion method of the
-    same report, built on the exact cone, gives 1.83 to 1.91). Long afterbodies at Mach 3.00: the measured lift
-    grows along 10 calibres of cylinder to 2.84 to 3.37 /rad, linear theory's much less, 17 to 24 % low with the
-    CP 0.9 to 1.7 calibres ahead: the signature of the Arcas' body alone from Mach 1.8 to 2.96 (its CP 0.35 to 1.04
-    ahead, results.md). Over all 118 points where linear theory holds, 90 % within 25 % (a third deficit, the
-    other way: a nose whose tip is steeper than its Mach cone keeps slender-body lift there, +9 to +54 % for the
-    3-calibre ogive from Mach 4.24). Fails when the body theory changes: restate it from results.md then."""
+    to 6.28; 120 points, the slopes at alpha = 0): the body's terms without fins against wind-tunnel data.
+    Cones alone: the exact cone (rocket_aero.cone) within 5 % of the measured at every Mach number (measured -2.9
+    to +3.3 %; the report's estimated error 0.15 to 0.25 /rad) and its CP within 0.2 calibre; with linear theory's
+    closed form, until 2026-12-24, 6 to 40 % low as b = beta tan(delta) grew, and slender-body theory's 2 past b = 1. Cone-cylinders with 2 to 4 calibres
+    of afterbody are high instead (mean +9 %): linear theory's lift carried onto the cylinder, which made up for its
+    nose's deficit there (mean -3 % before), now comes on top of the exact nose. Long afterbodies at Mach 3.00: the
+    measured lift grows along 10 calibres of cylinder to 2.84 to 3.37 /rad, linear theory's much less, 14 to 21 %
+    low with the CP 0.9 to 1.7 calibres ahead: the signature of the Arcas' body alone from Mach 1.8 to 2.96 (its CP
+    0.35 to 1.04 ahead, results.md). Over all 118 points where linear theory holds, 93 % within 25 % (90 % before);
+    a nose whose tip is steeper than its Mach cone keeps slender-body lift there, +9 to +54 % for the 3-calibre
+    ogive from Mach 4.24. Fails when the body theory changes: restate it from results.md then."""
     pts = v.body_alone_points(v.load(DATA, "tn3527_bodies.yaml"))
     assert len(pts) == 120 and sum(p.linear_theory for p in pts) == 118
-    cones = [p for p in pts if p.nose == "cone" and p.afterbody == 0 and p.linear_theory]
-    assert len(cones) == 11 and all(1.8 < p.cn_alpha_data < 2.0 for p in cones)
-    b = [math.sqrt(p.mach ** 2 - 1.0) / (2.0 * p.fineness) for p in cones]
-    err = [p.cn_alpha_twin / p.cn_alpha_data - 1.0 for p in cones]
-    assert all(-0.42 < e < -0.04 for e in err)
-    assert float(np.corrcoef(b, err)[0, 1]) < -0.9                    # the deficit grows with b
+
+    def err(p):
+        return p.cn_alpha_twin / p.cn_alpha_data - 1.0
+    cones = [p for p in pts if p.nose == "cone" and p.afterbody == 0]
+    assert len(cones) == 12 and all(1.8 < p.cn_alpha_data < 2.0 for p in cones)
+    assert all(abs(err(p)) < 0.05 for p in cones)
     assert all(abs(p.cp_twin_cal - p.cp_data_cal) < 0.2 for p in cones)
+    short = [err(p) for p in pts if p.nose == "cone" and p.afterbody in (2, 4)]
+    assert len(short) == 24 and 0.03 < float(np.mean(short)) < 0.15
     long = [p for p in pts if p.afterbody == 10 and p.mach == 3.0]
     assert len(long) == 6
-    assert all(-0.26 < p.cn_alpha_twin / p.cn_alpha_data - 1.0 < -0.15 for p in long)
+    assert all(-0.24 < err(p) < -0.12 for p in long)
     assert all(-1.7 < p.cp_twin_cal - p.cp_data_cal < -0.85 for p in long)
-    linear = [abs(p.cn_alpha_twin / p.cn_alpha_data - 1.0) < 0.25 for p in pts if p.linear_theory]
-    assert sum(linear) / len(linear) > 0.85
+    linear = [abs(err(p)) < 0.25 for p in pts if p.linear_theory]
+    assert sum(linear) / len(linear) > 0.9

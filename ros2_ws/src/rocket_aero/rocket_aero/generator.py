@@ -1,7 +1,7 @@
 """Semi-empirical aerodynamic database generator (physics-notes section 5).
 
 Normal force and CP: nose and boattail slender-body terms below Mach 1 and linearised supersonic
-theory above (rocket_aero.supersonic), Galejs body lift, fins by Diederich up to Mach 1 and thin-wing
+theory above (rocket_aero.supersonic), a conical nose's the exact cone's (rocket_aero.cone), Galejs body lift, fins by Diederich up to Mach 1 and thin-wing
 linear theory with tip losses above, bounded by slender-wing theory through the transonic window of the
 planform (rocket_aero.supersonic), and fin-body interference by slender-body theory: the body's effect
 on the fins K_W(B) and the fins' lift carried onto the body K_B(W), the latter above Mach 1 only where
@@ -28,6 +28,7 @@ import numpy as np
 
 from rocket_core.geometry import FinPlanform, Outline
 
+from .cone import ConeSlope
 from .database import AeroDatabase
 from .drag import (axial_alpha_factor, base_cd, fin_section_cd, fin_wave_cd, nose_pressure_cd, skin_friction,
                    stagnation_cd)
@@ -284,10 +285,27 @@ class Generator:
             x = np.linspace(0.0, self.out.length, 6001)
             ends = [b for _, _, b in self._body_segments]               # collocation stations where terms split
             xs, dcn = body_normal_force_distribution(x, self.out.r(x), m, self.a_ref, at=ends)
+            if self._cone is not None:
+                # a conical nose carries the exact cone's normal force (cone.ConeSlope), growing as x along it
+                # (conical flow), where linear theory's falls from 2 towards 1 as beta tan(delta) nears 1
+                length = self.out.nose_length
+                dcn = np.where(xs <= length, self._cone(m) * 2.0 * xs / length ** 2, dcn)
             if self.boattail_shadowed(m):
                 dcn = np.where(xs > self._boattail[0], 0.0, dcn)
             self._dist_cache[key] = (xs, dcn)
         return self._dist_cache[key]
+
+    @cached_property
+    def _cone(self):
+        """The conical nose's exact normal-force slope against Mach (cone.ConeSlope); None for other noses. A profile
+        whose points lie on a line through the tip is a cone too."""
+        o = self.out
+        conical = o.nose_shape == "conical"
+        if o.nose_shape == "profile":
+            x, r = (np.asarray(a, dtype=float) for a in o.nose_profile)
+            slope = r[-1] / x[-1]
+            conical = bool(np.allclose(r[1:], slope * x[1:], rtol=1e-9, atol=1e-12 * r[-1]))
+        return ConeSlope.for_half_angle(math.atan(o.radius / o.nose_length)) if conical else None
 
     def boattail_shadowed(self, m) -> bool:
         """True where the boattail is steeper than the Mach angle, beta tan(delta) >= 1: past linear theory's
@@ -320,6 +338,9 @@ class Generator:
         """Linear-theory body terms; slender-body ones where the outline is too steep for it."""
         dist = self._body_distribution_or_none(m)
         if dist is None:
+            if m > 1.0 and self._cone is not None:     # a cone steeper than its Mach cone: still the exact cone's
+                return tuple((name, self._cone(m), x) if name == "nose" else (name, cn, x)
+                             for name, cn, x in self._slender_body)
             return self._slender_body
         xs, dcn = dist
         out = []

@@ -20,7 +20,9 @@ thickness-crossflow product vanishes on the surface by tangency. The theory tend
 theory as beta -> 0 (C_N,alpha = 2 [A(x) - A(0)] / A_ref, nothing on a cylinder), so the body
 needs no transonic blend; above Mach 1 it moves part of the nose's lift onto the cylinder behind
 it (carry-over) and the CP aft. A pointed cone gives the conical closed form
-C_N,alpha = 2 sqrt(1 - b^2) / (sqrt(1 - b^2) + b^2 acosh(1/b)), b = beta tan(delta) (tested).
+C_N,alpha = 2 sqrt(1 - b^2) / (sqrt(1 - b^2) + b^2 acosh(1/b)), b = beta tan(delta) (tested), which falls
+towards 1 as b nears 1 where the exact cone's stays near 2 (rocket_aero.cone; the generator gives a conical nose
+the exact cone's).
 Where the nose is blunter than its Mach cone (the tip of an ogive or von Karman nose, where
 beta R > x) the body ahead of the first collocation station keeps its slender-body lift.
 

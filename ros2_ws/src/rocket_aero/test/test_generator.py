@@ -681,18 +681,19 @@ def test_low_aspect_ratio_fins_keep_their_cp_on_the_fin(aspect_ratio):
 
 
 @pytest.mark.parametrize("half_angle_deg", [10.0, 20.0])
-def test_a_conical_noses_term_is_the_cones_closed_form_up_to_its_mach_angle(mission, half_angle_deg):
-    """The body's linear-theory terms split its normal-force distribution at the nose's base and the boattail's
-    shoulder. A pointed cone's term is the conical closed form (rocket_aero.supersonic.cone_normal_force_slope,
-    on the base area: the body's diameter), with its CP at 2/3 of its length, at every b = beta tan(delta) below 1:
-    the cylinder's influence starts behind the shoulder's Mach cone. Near b = 1 the Mach feet of the whole cone
-    crowd into the first (1 - b) of the marching's range, so few stations lie on the nose. Before, the interval
-    from the last of them to the first on the cylinder was dropped from both terms (a 10 deg cone 8 % low at b =
-    0.95 and 10 % at 0.98, a 20 deg one 39 % low at 0.95; the terms did not add up to the body's), and a panel of
-    the singularities straddled the shoulder's foot; now the shoulder is a collocation station and the segments
-    split the distribution there (within 0.05 %)."""
+def test_a_conical_noses_term_is_the_exact_cones_on_both_sides_of_its_mach_angle(mission, half_angle_deg):
+    """The body's terms split its normal-force distribution at the nose's base and the boattail's shoulder. A conical
+    nose carries the exact cone's normal force (rocket_aero.cone.ConeSlope: Taylor-Maccoll and Stone, within 0.006
+    of NACA TN 3527's values, test_cone) on the base area (the body's diameter) with its CP at 2/3 of its length
+    (conical flow), at every b = beta tan(delta), below 1 and past it (the cone steeper than its Mach cone, where
+    linear theory no longer holds for it and the cylinder's begins behind the shoulder's Mach cone); the terms sum
+    to the whole distribution. Before 2026-12-24 it carried linear theory's closed form, which falls from 2 towards
+    1 as b nears 1 (38 % below the exact at b = 0.8 for 10 deg) and jumped to slender-body theory's 2 past it.
+    Until then too, the interval across the nose's base was dropped from both terms (a 10 deg cone 8 % low at b =
+    0.95 and 10 % at 0.98, a 20 deg one 39 % low at 0.95)."""
     import numpy as np
     from rocket_core.config_tools import with_sections
+    from rocket_aero.cone import ConeSlope
     from rocket_aero.supersonic import cone_normal_force_slope
     cfg, mm = mission
     d = cfg.vehicle.body.diameter_m
@@ -701,11 +702,14 @@ def test_a_conical_noses_term_is_the_cones_closed_form_up_to_its_mach_angle(miss
     nose = {**v["nose"], "shape": "conical", "length_m": 0.5 * d / math.tan(delta)}
     body = {**v["body"], "length_m": v["body"]["length_m"] + v["nose"]["length_m"] - nose["length_m"]}  # same tail
     g = Generator.from_config(with_sections(cfg, vehicle={"nose": nose, "body": body}), mm)
-    for b in (0.3, 0.6, 0.8, 0.9, 0.95, 0.98):
+    exact = ConeSlope(delta)
+    for b in (0.3, 0.6, 0.8, 0.9, 0.95, 0.98, 1.02, 1.2):
         m = math.sqrt(1.0 + (b / math.tan(delta)) ** 2)
         terms = {name: (cn, x) for name, cn, x in g._body_components(m)}
-        assert terms["nose"][0] == pytest.approx(cone_normal_force_slope(m, delta), rel=2e-3), (b, m)
-        assert terms["nose"][1] == pytest.approx(2.0 / 3.0 * nose["length_m"], rel=1e-3), (b, m)    # load as x
+        assert terms["nose"][0] == pytest.approx(exact(m), rel=2e-3), (b, m)
+        assert terms["nose"][1] == pytest.approx(2.0 / 3.0 * nose["length_m"], rel=2e-3), (b, m)    # load as x
+        if 0.6 <= b < 1.0:                       # linear theory falls below the exact cone as b nears 1
+            assert cone_normal_force_slope(m, delta) < 0.9 * exact(m), (b, m)
         xs, dcn = g.body_distribution(m)
         assert sum(cn for cn, _ in terms.values()) == pytest.approx(float(np.trapezoid(dcn, xs)), rel=1e-9)
 
@@ -745,8 +749,9 @@ def test_a_tangent_ogive_keeps_linear_theory_behind_a_tip_steeper_than_its_mach_
 
 def test_a_profile_nose_is_flown_as_the_shape_it_samples(mission):
     """shape 'profile' (a nose given by its radius at stations from the tip): the generator and the mass model see
-    the outline it gives. A cone's two points give the conical nose: every normal-force term and the vehicle's mass
-    and CG the same to rounding (its pressure drag is the ogives', not the cone's: drag.nose_pressure_cd). 41 points
+    the outline it gives. A cone's two points give the conical nose: every normal-force term (the exact cone's: a
+    profile on a line through the tip is a cone, Generator._cone) and the vehicle's mass and CG the same to rounding
+    (its pressure drag is the ogives', not the cone's: drag.nose_pressure_cd). 41 points
     of the von Karman nose give its slender-body CP (the nose's volume) and its linear-theory terms above Mach 1
     within 0.3 %."""
     import numpy as np
