@@ -1,7 +1,7 @@
 """Writes rocket_aero/cone_data.py: the exact cone's C_N,alpha (rocket_aero.cone) on a grid of half-angles
 and Mach numbers, for the generator's interpolation (rocket_aero.cone.ConeSlope). Reproduce:
 
-    python tools/cone_table.py            # about 10 minutes on 2 cores
+    python tools/cone_table.py            # about 4 minutes on 2 cores
 
 Half-angles 1 to 40 deg every 1 deg; for each, the Mach number at which the flow along the surface turns
 supersonic (cone.supersonic_surface_mach) and 24 Mach numbers from it to 12, M = M_s + (12 - M_s) t^2 on t evenly
