@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[1]
 if "--installed" not in sys.argv:
     sys.path[:0] = [str(ROOT / "ros2_ws/src" / p) for p in ("rocket_core", "rocket_aero")]
 
-from rocket_aero.generator import fin_cna_single, section_shape  # noqa: E402
+from rocket_aero.fins import fin_cna_single, section_shape  # noqa: E402
 from rocket_core.geometry import FinPlanform  # noqa: E402
 
 

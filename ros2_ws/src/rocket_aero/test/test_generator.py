@@ -3,7 +3,8 @@ import math
 
 import pytest
 
-from rocket_aero.generator import Generator, fin_cna_single
+from rocket_aero.fins import fin_cna_single
+from rocket_aero.generator import Generator
 from rocket_aero.supersonic import fin_supersonic_slope
 
 
@@ -83,7 +84,7 @@ def test_clipped_fin_meets_slender_wing_theory_at_mach_one(gen):
     # slender-wing lift goes with the span squared: per fin pi s^2 / A_ref, from both sides of Mach 1
     f, a_ref = gen.fins, gen.a_ref
     slender = math.pi * 0.195 ** 2 / a_ref
-    from rocket_aero.generator import _fin_cna_sub, _fin_cna_sup
+    from rocket_aero.fins import _fin_cna_sub, _fin_cna_sup
     assert _fin_cna_sub(1.0 - 1e-9, f, a_ref) == pytest.approx(slender, rel=1e-3)
     assert _fin_cna_sup(1.0 + 1e-9, f, a_ref) == pytest.approx(slender, rel=1e-3)
 
@@ -421,7 +422,7 @@ def test_any_planform_meets_slender_wing_theory_at_mach_one(name):
     tip with an unswept or forward-swept leading edge went to Ackeret's 4 / beta, 21 times slender-wing
     theory at Mach 1.001 for the unswept one here, and a pointed tip off the root's trailing edge jumped at
     Mach 1 by the ratio of root chord to sweep length, 2.5 for the first one here)."""
-    from rocket_aero.generator import _fin_cna_sub, _fin_cna_sup
+    from rocket_aero.fins import _fin_cna_sub, _fin_cna_sup
     from rocket_core.geometry import FinPlanform
     span, root, tip, sweep = PLANFORMS[name]
     f = FinPlanform(2, root, tip, span, sweep, 0.0, 0.1, 0.02)
@@ -665,7 +666,7 @@ def test_low_aspect_ratio_fins_keep_their_cp_on_the_fin(aspect_ratio):
     0.2887) put it 43 MACs ahead of the fin at A = 0.3, and the formula at Mach 2 (singular at beta A = 1/2) 3.8
     ahead."""
     import numpy as np
-    from rocket_aero.generator import fin_cp_fraction
+    from rocket_aero.fins import fin_cp_fraction
     from rocket_core.geometry import FinPlanform
     span = 1.0
     chord = 2.0 * span / aspect_ratio                        # rectangular: S = c s
