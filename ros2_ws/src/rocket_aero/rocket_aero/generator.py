@@ -203,15 +203,10 @@ class Generator:
 
     @cached_property
     def _cone(self):
-        """The conical nose's exact normal-force slope against Mach (cone.ConeSlope); None for other noses. A profile
-        whose points lie on a line through the tip is a cone too."""
-        o = self.out
-        conical = o.nose_shape == "conical"
-        if o.nose_shape == "profile":
-            x, r = (np.asarray(a, dtype=float) for a in o.nose_profile)
-            slope = r[-1] / x[-1]
-            conical = bool(np.allclose(r[1:], slope * x[1:], rtol=1e-9, atol=1e-12 * r[-1]))
-        return ConeSlope.for_half_angle(math.atan(o.radius / o.nose_length)) if conical else None
+        """The conical nose's exact normal-force slope against Mach (cone.ConeSlope); None for other noses
+        (Outline.cone_half_angle: a profile on a line through the tip is a cone too)."""
+        delta = self.out.cone_half_angle
+        return None if delta is None else ConeSlope.for_half_angle(delta)
 
     def boattail_shadowed(self, m) -> bool:
         """True where the boattail is steeper than the Mach angle, beta tan(delta) >= 1: past linear theory's

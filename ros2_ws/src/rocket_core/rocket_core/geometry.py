@@ -69,6 +69,16 @@ class Outline:
                    (tuple(p.stations_m), tuple(p.radii_m)) if p is not None else ())
 
     @property
+    def cone_half_angle(self) -> float | None:
+        """The nose's half-angle [rad] where it is a cone (shape 'conical', or a profile whose points lie on a line
+        through the tip); None for any other nose."""
+        conical = self.nose_shape == "conical"
+        if self.nose_shape == "profile":
+            x, r = (np.asarray(a, dtype=float) for a in self.nose_profile)
+            conical = bool(np.allclose(r[1:], r[-1] / x[-1] * x[1:], rtol=1e-9, atol=1e-12 * r[-1]))
+        return math.atan(self.radius / self.nose_length) if conical else None
+
+    @property
     def length(self) -> float:
         return self.nose_length + self.body_length + self.boattail_length
 
