@@ -348,18 +348,18 @@ def body_alone_points(data):
     out = []
     for nose, by_fineness in data["experiment"].items():
         for fineness, by_mach in by_fineness.items():
-            for m, values in by_mach.items():
-                for after, (cn_data, cp_data) in zip(data["afterbody_calibres"], values):
-                    nose_len = fineness * d
-                    body_len = max(after, 1e-4) * d            # the schema wants a cylinder: 1e-4 calibre at least
-                    airframe = Airframe(
-                        nose=NoseCfg(length_m=nose_len, shape=shapes[nose], material="model"),
-                        body=BodyCfg(diameter_m=d, length_m=body_len, wall_thickness_m=0.1 * d, material="model"),
-                        boattail=BoattailCfg(length_m=0.0, aft_diameter_m=d, material="model"),
-                        fins=_fins(3, 0.1 * d, 0.1 * d, 0.1 * d, 0.0, 0.01 * d, nose_len + body_len - 0.1 * d,
-                                   "flat_plate"),            # not in the body's terms
-                        rail_buttons=RailButtonsCfg(count=0))
-                    gen = _generator(airframe)
+            for i, after in enumerate(data["afterbody_calibres"]):
+                nose_len = fineness * d
+                body_len = max(after, 1e-4) * d                # the schema wants a cylinder: 1e-4 calibre at least
+                gen = _generator(Airframe(
+                    nose=NoseCfg(length_m=nose_len, shape=shapes[nose], material="model"),
+                    body=BodyCfg(diameter_m=d, length_m=body_len, wall_thickness_m=0.1 * d, material="model"),
+                    boattail=BoattailCfg(length_m=0.0, aft_diameter_m=d, material="model"),
+                    fins=_fins(3, 0.1 * d, 0.1 * d, 0.1 * d, 0.0, 0.01 * d, nose_len + body_len - 0.1 * d,
+                               "flat_plate"),                # not in the body's terms
+                    rail_buttons=RailButtonsCfg(count=0)))
+                for m, values in by_mach.items():
+                    cn_data, cp_data = values[i]
                     terms = [(c, x) for name, c, x in gen.components(m) if name not in FIN_TERMS]
                     cn = sum(c for c, _ in terms)
                     out.append(BodyPoint(nose, fineness, m, after, cn_data, cn, cp_data,
