@@ -27,7 +27,7 @@ T = np.linspace(0.0, 1.0, 24)
 def row(deg):
     delta = math.radians(deg)
     bottom = cone.supersonic_surface_mach(delta)
-    machs = bottom + (cone.ConeSlope.TOP - bottom) * T ** 2
+    machs = bottom + (cone.TOP_MACH - bottom) * T ** 2
     return deg, bottom, [cone.exact_cone_normal_force_slope(float(m), delta) for m in machs]
 
 
@@ -39,7 +39,7 @@ def main():
              "flow and Stone's first-order perturbation). Written by python tools/cone_table.py; do not edit.", '"""',
              f"HALF_ANGLE_DEG = {DEGREES}",
              f"T = {[round(float(t), 12) for t in T]}          # M = M_s + (TOP - M_s) t^2",
-             f"TOP_MACH = {cone.ConeSlope.TOP}",
+             f"TOP_MACH = {cone.TOP_MACH}",
              "SUPERSONIC_SURFACE_MACH = [" + ", ".join(f"{b:.8f}" for _, b, _ in rows) + "]",
              "CN_ALPHA = ["]
     lines += ["    [" + ", ".join(f"{c:.7f}" for c in cs) + "]," for _, _, cs in rows]

@@ -31,7 +31,7 @@ from functools import lru_cache
 
 import numpy as np
 from scipy.integrate import solve_ivp
-from scipy.interpolate import PchipInterpolator
+from scipy.interpolate import PchipInterpolator, RegularGridInterpolator
 from scipy.optimize import brentq
 
 from .structure import hermite
@@ -184,6 +184,15 @@ def supersonic_surface_mach(half_angle: float) -> float:
     return brentq(lambda m: _BaseFlow(m, half_angle).surface_mach() - 1.0, detach, top, xtol=1e-10)
 
 
+TOP_MACH = 12.0        # the table's last Mach number (tools/cone_table.py): the hypersonic limit held beyond
+
+
+def _table():
+    """rocket_aero.cone_data, imported when first asked for: tools/cone_table.py imports this module to write it."""
+    from . import cone_data
+    return cone_data
+
+
 class ConeSlope:
     """C_N,alpha(M) [1/rad] of a pointed cone of half-angle delta on its base area at every Mach number: slender-body
     theory's 2 up to Mach 1; the exact cone (exact_cone_normal_force_slope) from the Mach number at which the flow
@@ -194,26 +203,22 @@ class ConeSlope:
     M from 2 (level) to the exact value and slope there. Below 1 deg the 1 deg row (within 0.7 % of 2); past 40 deg
     ``None`` from ``for_half_angle`` (no table)."""
 
-    TOP = 12.0
-
     def __init__(self, half_angle: float):
-        from scipy.interpolate import RegularGridInterpolator
-        from . import cone_data as t
+        t = _table()
         deg = min(max(math.degrees(half_angle), t.HALF_ANGLE_DEG[0]), t.HALF_ANGLE_DEG[-1])
-        self.half_angle = half_angle
+        self.top = t.TOP_MACH
         self.bottom = float(PchipInterpolator(t.HALF_ANGLE_DEG, t.SUPERSONIC_SURFACE_MACH)(deg))
         grid = RegularGridInterpolator((t.HALF_ANGLE_DEG, t.T), np.asarray(t.CN_ALPHA), method="cubic")
         self._row = PchipInterpolator(t.T, grid(np.column_stack([np.full(len(t.T), deg), t.T])))
-        h = 1e-3 * (self.TOP - self.bottom)
+        h = 1e-3 * (self.top - self.bottom)
         self.slope_bottom = (self._exact(self.bottom + h) - self._exact(self.bottom)) / h
 
     @classmethod
     def for_half_angle(cls, half_angle: float):
-        from . import cone_data as t
-        return cls(half_angle) if math.degrees(half_angle) <= t.HALF_ANGLE_DEG[-1] else None
+        return cls(half_angle) if math.degrees(half_angle) <= _table().HALF_ANGLE_DEG[-1] else None
 
     def _exact(self, mach: float) -> float:
-        frac = (min(mach, self.TOP) - self.bottom) / (self.TOP - self.bottom)
+        frac = (min(mach, self.top) - self.bottom) / (self.top - self.bottom)
         return float(self._row(math.sqrt(max(frac, 0.0))))
 
     def __call__(self, mach: float) -> float:
